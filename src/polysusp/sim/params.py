@@ -1,0 +1,97 @@
+"""Model parameters of the LF-DEM engine (frozen), in simulation units.
+
+Units (model.md section 1): lengths in the mean radius a_ref, time in 1/gammadot, forces in
+F0 = 6 pi eta0 a_ref^2 gammadot, spring constants kn, kt in 6 pi eta0 a_ref gammadot (for a
+pair of mean radius 1; the stiffness of a pair is kn * abar, model.md 4.2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+from ..errors import UserError
+
+LUBRICATION_MODELS = ("tangential", "normal")
+ROT_STRESSLETS = ("lfdem", "jeffrey")
+SOLVERS = ("pcg", "direct")
+
+
+@dataclass(frozen=True)
+class ModelParams:
+    """Physical and numerical settings of one run.
+
+    mu: Coulomb friction coefficient (0 = frictionless, no tangential spring).
+    kn, kt: normal / tangential spring constants [6 pi eta0 a_ref gammadot]; kt=None -> kn/2.
+    tc: normal contact relaxation time [strain]; dashpot coefficient 4 kn tc (model.md 3.11);
+        tc <= 0 -> "lubrication at contact", dashpot 1/roughness.
+    roughness: lubrication regularisation delta, in units of the pair's mean radius.
+    lub_max_gap: lubrication cut-off xi_max in reduced gap (model.md 3.2).
+    sd_coeff: one-body Stokes drag factor (model.md 3.8).
+    disp_max: largest non-affine (or sliding) displacement per step [a_ref] (model.md 6.3).
+    lubrication: "tangential" (full model) or "normal" (squeeze only).
+    rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
+    skin: Verlet skin added to the lubrication range of every pair [a_ref].
+    solver: "pcg" (block-Jacobi preconditioned CG in numba) or "direct" (sparse LU).
+    solver_tol: relative residual for "pcg".
+    max_overlap_abort: a run stops with SimulationError if some overlap/abar exceeds this.
+    """
+
+    mu: float = 0.2
+    kn: float = 1.0e4
+    kt: float | None = None
+    tc: float = 1.0e-3
+    roughness: float = 1.0e-3
+    lub_max_gap: float = 0.5
+    sd_coeff: float = 1.0
+    disp_max: float = 1.0e-3
+    lubrication: str = "tangential"
+    rot_stresslet: str = "lfdem"
+    skin: float = 0.3
+    solver: str = "pcg"
+    solver_tol: float = 1.0e-8
+    solver_maxiter: int = 20000
+    max_overlap_abort: float = 0.3
+    extra: dict = field(default_factory=dict, compare=False, hash=False)
+
+    def __post_init__(self):
+        if self.kt is None:
+            object.__setattr__(self, "kt", 0.5 * self.kn)
+        checks = [
+            (self.mu >= 0, f"mu must be >= 0 (got {self.mu})"),
+            (self.kn > 0, f"kn must be > 0 (got {self.kn})"),
+            (self.kt >= 0, f"kt must be >= 0 (got {self.kt})"),
+            (self.roughness > 0, f"roughness must be > 0 (got {self.roughness})"),
+            (0 < self.lub_max_gap < 1, f"lub_max_gap must be in (0, 1) (got {self.lub_max_gap})"),
+            (self.sd_coeff > 0, f"sd_coeff must be > 0 (got {self.sd_coeff})"),
+            (self.disp_max > 0, f"disp_max must be > 0 (got {self.disp_max})"),
+            (self.skin > 0, f"skin must be > 0 (got {self.skin})"),
+            (self.lubrication in LUBRICATION_MODELS,
+             f"lubrication must be one of {LUBRICATION_MODELS} (got {self.lubrication!r})"),
+            (self.rot_stresslet in ROT_STRESSLETS,
+             f"rot_stresslet must be one of {ROT_STRESSLETS} (got {self.rot_stresslet!r})"),
+            (self.solver in SOLVERS, f"solver must be one of {SOLVERS} (got {self.solver!r})"),
+            (self.solver_tol > 0, f"solver_tol must be > 0 (got {self.solver_tol})"),
+        ]
+        for ok, message in checks:
+            if not ok:
+                raise UserError(message)
+
+    @property
+    def dashpot_normal(self) -> float:
+        """beta_n of model.md 3.11: 4 kn tc, or 1/roughness when tc <= 0."""
+        return 4.0 * self.kn * self.tc if self.tc > 0 else 1.0 / self.roughness
+
+    @property
+    def dashpot_tangential(self) -> float:
+        """beta_t of model.md 3.11: ln(1/roughness) (tangential model or friction on), else 0."""
+        import math
+
+        if self.lubrication == "tangential" or self.mu > 0:
+            return math.log(1.0 / self.roughness)
+        return 0.0
+
+    def as_attrs(self) -> dict:
+        """Flat dict of parameters for netCDF attributes."""
+        d = asdict(self)
+        d.pop("extra")
+        return {f"param_{k}": v for k, v in d.items()}

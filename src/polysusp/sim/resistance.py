@@ -1,0 +1,158 @@
+"""Assembly of the 6N x 6N resistance matrix R_FU and the right-hand side (model.md 3.5-3.11, 5.2).
+
+Block-sparse storage: ``D`` (N,6,6) diagonal blocks (one-body drag + the ii/jj blocks of all
+pairs of a particle) and ``O`` (M,6,6) one off-diagonal block per listed pair p = (i, j),
+rows i, columns j; block (j, i) = O[p]^T. Only pairs listed in ``active[:n_active]`` carry a
+block. DOF order per particle (V_x, V_y, V_z, W_x, W_y, W_z), non-affine velocities.
+
+RHS ``b`` (N,6) = strain forcing R_FE:E of lubricated pairs + contact springs + affine part
+of the contact dashpot (LF_DEM's form: its torque acts at the contact point, model.md 3.11).
+Units: resistances / (6 pi eta0), forces in 6 pi eta0 a_ref^2 gammadot, gammadot = 1.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from .geometry import CONTACT, LUB
+from .lubrication import gap_factors, resistance_coefficients
+
+
+@njit(cache=True, inline="always")
+def _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj):
+    """Add the pair's 12x12 block (model.md 3.5) into D[i], D[j] and set O[p]."""
+    n = (nx, ny, nz)
+    for r in range(3):
+        for c in range(3):
+            nn = n[r] * n[c]
+            pp = (1.0 if r == c else 0.0) - nn
+            A = X * nn + Y * pp
+            # K[r, c] = [n]_x
+            if r == c:
+                K = 0.0
+            elif r == 0 and c == 1:
+                K = -nz
+            elif r == 0 and c == 2:
+                K = ny
+            elif r == 1 and c == 0:
+                K = nz
+            elif r == 1 and c == 2:
+                K = -nx
+            elif r == 2 and c == 0:
+                K = -ny
+            else:
+                K = nx
+            D[i, r, c] += A
+            D[i, r, c + 3] += bi * K
+            D[i, r + 3, c] -= bi * K
+            D[i, r + 3, c + 3] += cii * pp
+            D[j, r, c] += A
+            D[j, r, c + 3] -= bj * K
+            D[j, r + 3, c] += bj * K
+            D[j, r + 3, c + 3] += cjj * pp
+            O[p, r, c] = -A
+            O[p, r, c + 3] = bj * K
+            O[p, r + 3, c] = bi * K
+            O[p, r + 3, c + 3] = cij * pp
+
+
+@njit(cache=True)
+def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coeff,
+             beta_n, beta_t, kn, kt, D, O, b, active):
+    """Fill D, O, b and the active-pair list in place; return the number of active pairs."""
+    N = a.shape[0]
+    for i in range(N):
+        for r in range(6):
+            b[i, r] = 0.0
+            for c in range(6):
+                D[i, r, c] = 0.0
+        ai = a[i]
+        t = sd_coeff * ai
+        rr = sd_coeff * (4.0 / 3.0) * ai * ai * ai
+        D[i, 0, 0] = t
+        D[i, 1, 1] = t
+        D[i, 2, 2] = t
+        D[i, 3, 3] = rr
+        D[i, 4, 4] = rr
+        D[i, 5, 5] = rr
+    n_active = 0
+    for p in range(pi.shape[0]):
+        kd = kind[p]
+        if kd != LUB and kd != CONTACT:
+            continue
+        i = pi[p]
+        j = pj[p]
+        ai = a[i]
+        aj = a[j]
+        s = ai + aj
+        nx, ny, nz = nvec[p, 0], nvec[p, 1], nvec[p, 2]
+        if kd == LUB:
+            lam_x, lam_y = gap_factors(2.0 * gap[p] / s, roughness, tangential)
+        else:
+            lam_x, lam_y = beta_n, beta_t
+        X, Y, bi, bj, cii, cij, cjj = resistance_coefficients(ai, aj, lam_x, lam_y)
+        _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj)
+        active[n_active] = p
+        n_active += 1
+        if kd == LUB:
+            # strain forcing (3.6): F_i = s A E n, T_i = -s b_i n x En, E n = (n_y, n_x, 0)/2
+            ex = 0.5 * ny
+            ey = 0.5 * nx
+            nen = nx * ex + ny * ey
+            fx = s * (X * nen * nx + Y * (ex - nen * nx))
+            fy = s * (X * nen * ny + Y * (ey - nen * ny))
+            fz = s * (X * nen * nz + Y * (0.0 - nen * nz))
+            cx = ny * 0.0 - nz * ey
+            cy = nz * ex - nx * 0.0
+            cz = nx * ey - ny * ex
+            b[i, 0] += fx
+            b[i, 1] += fy
+            b[i, 2] += fz
+            b[j, 0] -= fx
+            b[j, 1] -= fy
+            b[j, 2] -= fz
+            b[i, 3] -= s * bi * cx
+            b[i, 4] -= s * bi * cy
+            b[i, 5] -= s * bi * cz
+            b[j, 3] -= s * bj * cx
+            b[j, 4] -= s * bj * cy
+            b[j, 5] -= s * bj * cz
+        else:
+            # affine dashpot forcing (3.11): F = A (d_y e_x) - (b_i + b_j) n x Omega_inf
+            dy = dvec[p, 1]
+            fx = (X * nx * nx + Y * (1.0 - nx * nx)) * dy
+            fy = (X - Y) * ny * nx * dy
+            fz = (X - Y) * nz * nx * dy
+            bb = bi + bj
+            # n x Omega_inf with Omega_inf = (0, 0, -1/2): (-n_y/2, n_x/2, 0)
+            fx -= bb * (-0.5 * ny)
+            fy -= bb * (0.5 * nx)
+            # springs (4.2, 4.3)
+            abar = 0.5 * s
+            fn = kn * abar * (-gap[p])
+            tx = kt * abar * xi[p, 0]
+            ty = kt * abar * xi[p, 1]
+            tz = kt * abar * xi[p, 2]
+            fx += -fn * nx + tx
+            fy += -fn * ny + ty
+            fz += -fn * nz + tz
+            # torques at the contact point: a_i n x (F_dp + F_t); the normal spring has none
+            gx = fx + fn * nx
+            gy = fy + fn * ny
+            gz = fz + fn * nz
+            qx = ny * gz - nz * gy
+            qy = nz * gx - nx * gz
+            qz = nx * gy - ny * gx
+            b[i, 0] += fx
+            b[i, 1] += fy
+            b[i, 2] += fz
+            b[j, 0] -= fx
+            b[j, 1] -= fy
+            b[j, 2] -= fz
+            b[i, 3] += ai * qx
+            b[i, 4] += ai * qy
+            b[i, 5] += ai * qz
+            b[j, 3] += aj * qx
+            b[j, 4] += aj * qy
+            b[j, 5] += aj * qz
+    return n_active

@@ -1,0 +1,160 @@
+"""Solvers for the block-sparse SPD system R_FU Y = b (model.md 5.2-5.3).
+
+* ``pcg``: conjugate gradients with a 6x6 block-Jacobi preconditioner, in numba, warm-started
+  from the previous solution; stops at ||r|| <= tol ||b||.
+* ``solve_direct``: scipy sparse LU of the assembled matrix (reference / strict solver).
+Storage as in :mod:`polysusp.sim.resistance`: D (N,6,6), O (M,6,6), active pair indices.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from numba import njit
+
+
+@njit(cache=True)
+def block_inverses(D, Dinv):
+    """Dinv[i] = inverse of the SPD 6x6 block D[i] (Cholesky); returns -1 or the first
+    index whose block is not positive definite."""
+    L = np.zeros((6, 6))
+    Linv = np.zeros((6, 6))
+    for i in range(D.shape[0]):
+        for r in range(6):
+            for c in range(6):
+                L[r, c] = 0.0
+                Linv[r, c] = 0.0
+        for r in range(6):
+            for c in range(r + 1):
+                s = D[i, r, c]
+                for k in range(c):
+                    s -= L[r, k] * L[c, k]
+                if r == c:
+                    if s <= 0.0:
+                        return i
+                    L[r, r] = math.sqrt(s)
+                else:
+                    L[r, c] = s / L[c, c]
+        for c in range(6):
+            Linv[c, c] = 1.0 / L[c, c]
+            for r in range(c + 1, 6):
+                s = 0.0
+                for k in range(c, r):
+                    s -= L[r, k] * Linv[k, c]
+                Linv[r, c] = s / L[r, r]
+        for r in range(6):
+            for c in range(6):
+                s = 0.0
+                for k in range(max(r, c), 6):
+                    s += Linv[k, r] * Linv[k, c]
+                Dinv[i, r, c] = s
+    return -1
+
+
+@njit(cache=True)
+def matvec(D, O, pi, pj, active, n_active, y, out):
+    """out = R y for the block storage (y, out: (N, 6))."""
+    N = D.shape[0]
+    for i in range(N):
+        for r in range(6):
+            s = 0.0
+            for c in range(6):
+                s += D[i, r, c] * y[i, c]
+            out[i, r] = s
+    for q in range(n_active):
+        p = active[q]
+        i = pi[p]
+        j = pj[p]
+        for r in range(6):
+            si = 0.0
+            sj = 0.0
+            for c in range(6):
+                si += O[p, r, c] * y[j, c]
+                sj += O[p, c, r] * y[i, c]
+            out[i, r] += si
+            out[j, r] += sj
+
+
+@njit(cache=True)
+def _precondition(Dinv, r, z):
+    for i in range(Dinv.shape[0]):
+        for a in range(6):
+            s = 0.0
+            for c in range(6):
+                s += Dinv[i, a, c] * r[i, c]
+            z[i, a] = s
+
+
+@njit(cache=True)
+def _dot(u, v):
+    s = 0.0
+    for i in range(u.shape[0]):
+        for a in range(6):
+            s += u[i, a] * v[i, a]
+    return s
+
+
+@njit(cache=True)
+def pcg(D, O, pi, pj, active, n_active, Dinv, b, y, tol, maxiter, r, z, p, q):
+    """Block-Jacobi preconditioned CG; y holds the initial guess and receives the solution.
+
+    Returns (iterations, relative residual); iterations = -1 if not converged in maxiter.
+    """
+    bnorm = math.sqrt(_dot(b, b))
+    if bnorm == 0.0:
+        y[:, :] = 0.0
+        return 0, 0.0
+    matvec(D, O, pi, pj, active, n_active, y, q)
+    r[:, :] = b - q
+    rnorm = math.sqrt(_dot(r, r))
+    if rnorm <= tol * bnorm:
+        return 0, rnorm / bnorm
+    _precondition(Dinv, r, z)
+    p[:, :] = z
+    rz = _dot(r, z)
+    for it in range(1, maxiter + 1):
+        matvec(D, O, pi, pj, active, n_active, p, q)
+        pq = _dot(p, q)
+        if pq <= 0.0:
+            return -1, rnorm / bnorm
+        alpha = rz / pq
+        rr = 0.0
+        for i in range(y.shape[0]):
+            for a in range(6):
+                y[i, a] += alpha * p[i, a]
+                r[i, a] -= alpha * q[i, a]
+                rr += r[i, a] * r[i, a]
+        rnorm = math.sqrt(rr)
+        if rnorm <= tol * bnorm:
+            return it, rnorm / bnorm
+        _precondition(Dinv, r, z)
+        rz_new = _dot(r, z)
+        beta = rz_new / rz
+        rz = rz_new
+        for i in range(y.shape[0]):
+            for a in range(6):
+                p[i, a] = z[i, a] + beta * p[i, a]
+    return -1, rnorm / bnorm
+
+
+def to_sparse(D, O, pi, pj, active, n_active) -> sp.csc_matrix:
+    """The full symmetric 6N x 6N matrix as scipy CSC (for the direct solver and tests)."""
+    N = D.shape[0]
+    act = np.asarray(active[:n_active])
+    bi = np.concatenate([np.arange(N), pi[act], pj[act]])
+    bj = np.concatenate([np.arange(N), pj[act], pi[act]])
+    blocks = np.concatenate([D, O[act], np.transpose(O[act], (0, 2, 1))], axis=0)
+    rr, cc = np.meshgrid(np.arange(6), np.arange(6), indexing="ij")
+    rows = (6 * bi[:, None, None] + rr[None]).ravel()
+    cols = (6 * bj[:, None, None] + cc[None]).ravel()
+    return sp.csc_matrix((blocks.ravel(), (rows, cols)), shape=(6 * N, 6 * N))
+
+
+def solve_direct(D, O, pi, pj, active, n_active, b) -> np.ndarray:
+    """Y = R^-1 b by sparse LU (SuperLU), returned as (N, 6)."""
+    R = to_sparse(D, O, pi, pj, active, n_active)
+    y = spla.splu(R).solve(np.ascontiguousarray(b).ravel())
+    return y.reshape(-1, 6)
