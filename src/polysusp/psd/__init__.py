@@ -1,1 +1,20 @@
-"""polysusp.psd"""
+"""polysusp.psd: particle size distributions and statistically equivalent bidisperse systems.
+
+Public API (docs/design.md): :func:`moments`, :func:`equivalent_bidisperse`,
+:func:`bidisperse_moments`, :func:`bidisperse_radii`, :func:`sample_psd`, plus
+:func:`distribution` (Table 1), :func:`equivalent_case`, :func:`case_name`, :func:`parse_case`.
+Lengths are in units of the number-mean radius <a>.
+"""
+
+from .bidisperse import bidisperse_moments, bidisperse_radii, equivalent_bidisperse
+from .cases import case_name, parse_case
+from .distributions import FAMILIES, Distribution, distribution
+from .equivalent import equivalent_case
+from .moments import moments
+from .sampling import sample_psd
+
+__all__ = [
+    "FAMILIES", "Distribution", "bidisperse_moments", "bidisperse_radii", "case_name",
+    "distribution", "equivalent_bidisperse", "equivalent_case", "moments", "parse_case",
+    "sample_psd",
+]
