@@ -1,0 +1,160 @@
+"""Engine-level verification (model.md 11.3-11.6)."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from polysusp.sim.engine import Engine
+from polysusp.sim.params import ModelParams
+
+DATA = Path(__file__).resolve().parents[2].parent / "shared" / "docs" / "data"
+if not DATA.exists():  # CI clones next to a copy of shared/
+    DATA = Path("/work/shared/docs/data")
+STATIC = DATA / "static_check_N200_phi0.45_team_axes.dat"
+L_STATIC = 13.9626
+
+
+def _static_engine(**kw):
+    d = np.loadtxt(STATIC)
+    return Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, ModelParams(mu=0.0, **kw))
+
+
+@pytest.mark.parametrize(
+    "kw,expected",
+    [
+        (dict(sd_coeff=1e-12, rot_stresslet="lfdem"), (4.627412, -0.104059, -0.063103, 0.115407)),
+        (dict(sd_coeff=1e-12, rot_stresslet="jeffrey"), (4.635871, -0.104895, -0.063699, 0.115407)),
+        (dict(sd_coeff=1.0, rot_stresslet="lfdem"), (5.202705, -0.044950, -0.084948, 0.088077)),
+        (dict(sd_coeff=1.0, rot_stresslet="jeffrey"), (5.207412, -0.045204, -0.085770, 0.088077)),
+        (dict(sd_coeff=1.0, lubrication="normal"), (3.619742, 0.008019, -0.182177, 0.072505)),
+        (dict(sd_coeff=1e-12, lubrication="normal"), (2.411689, 0.059422, -0.232465, 0.093890)),
+    ],
+)
+def test_static_check_against_lfdem(kw, expected):
+    """model.md 11.4: stress of a 200-particle configuration to 6 digits (745 lubricated pairs)."""
+    e = _static_engine(solver_tol=1e-12, **kw)
+    s = e.sample()
+    assert int((e.kind == 1).sum()) == 745
+    got = (s.eta_r, s.N1, s.N2, s.Pi)
+    np.testing.assert_allclose(got, expected, atol=1.5e-6)
+    assert s.contact_number == 0.0
+
+
+def test_power_identity_jeffrey_variant():
+    """model.md 11.6: V sigma_xy = E:R_SE:E - Y^T R_FU Y for the Jeffrey-consistent variant."""
+    e = _static_engine(sd_coeff=1e-12, rot_stresslet="jeffrey", solver="direct")
+    s = e.sample()
+    lhs = (s.eta_r - 1.0) * e.volume / (6 * math.pi)
+    assert lhs == pytest.approx(525.05667, abs=2e-5)
+
+
+def test_pcg_equals_direct_on_static_configuration():
+    a = _static_engine(sd_coeff=1.0, solver="direct").sample()
+    b = _static_engine(sd_coeff=1.0, solver="pcg", solver_tol=1e-10).sample()
+    assert b.eta_r == pytest.approx(a.eta_r, rel=1e-8)
+    np.testing.assert_allclose(b.S_hyd, a.S_hyd, atol=1e-7)
+
+
+def test_isolated_sphere_moves_affinely():
+    e = Engine(np.array([[5.0, 5.0, 5.0]]), np.array([1.0]), (20, 20, 20), ModelParams())
+    s = e.sample()
+    assert s.eta_r == 1.0 and s.N1 == 0.0 and s.N2 == 0.0 and s.Pi == 0.0
+    x0 = e.x.copy()
+    e.step()
+    assert np.allclose(e.x[0], x0[0] + [e.last_dt * x0[0, 1], 0, 0])
+
+
+def test_stress_symmetric_momentum_conserved_and_relabelling_invariant():
+    e = _static_engine(sd_coeff=1.0, solver_tol=1e-12)
+    s = e.sample()
+    for S in (s.S_hyd, s.S_con):
+        assert np.allclose(S, np.transpose(S, (0, 2, 1)))
+    # sum_i a_i V_i = 0 (uniform one-body drag, pairwise forces only)
+    momentum = (e.a[:, None] * e.Y[:, :3]).sum(axis=0)
+    assert np.abs(momentum).max() < 1e-8
+    d = np.loadtxt(STATIC)
+    perm = np.random.default_rng(0).permutation(len(d))
+    e2 = Engine(d[perm, :3], d[perm, 3], (L_STATIC,) * 3,
+                ModelParams(mu=0.0, sd_coeff=1.0, solver_tol=1e-12))
+    s2 = e2.sample()
+    assert s2.eta_r == pytest.approx(s.eta_r, rel=1e-10)
+    np.testing.assert_allclose(s2.S_hyd, s.S_hyd[perm], atol=1e-8)
+
+
+def test_lees_edwards_invariance_under_translation():
+    """model.md 11.6: at strain with s_LE != 0, shifting all particles by (0, Ly/2, 0) and
+    re-wrapping describes the same sheared lattice."""
+    d = np.loadtxt(STATIC)
+    strain = 0.37
+    p = ModelParams(mu=0.0, sd_coeff=1.0, solver_tol=1e-12)
+    e1 = Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, p, strain=strain)
+    x2 = d[:, :3] + [0.0, L_STATIC / 2, 0.0]
+    e2 = Engine(x2, d[:, 3], (L_STATIC,) * 3, p, strain=strain)
+    s1, s2 = e1.sample(), e2.sample()
+    assert e1.s_le > 0
+    assert int((e1.kind == 1).sum()) == int((e2.kind == 1).sum())
+    assert s2.eta_r == pytest.approx(s1.eta_r, rel=1e-9)
+    assert s2.N2 == pytest.approx(s1.N2, rel=1e-7)
+    np.testing.assert_allclose(e2.Y, e1.Y, atol=1e-8)
+
+
+@pytest.mark.parametrize("ai,aj,h,expected", [(1.0, 1.0, 0.01, 0.0430528), (1.0, 4.0, 0.01, 0.0192308)])
+def test_two_sphere_squeeze_speed(ai, aj, h, expected):
+    """model.md 11.3: approach speed under equal and opposite forces F = 1 (normal model)."""
+    x = np.array([[10.0, 10.0, 10.0], [10.0 + ai + aj + h, 10.0, 10.0]])
+    e = Engine(x, np.array([ai, aj]), (40, 40, 40), ModelParams(lubrication="normal", mu=0.0))
+    e._solve()  # assemble at the current geometry
+    e.b[:] = 0.0
+    e.b[0, 0], e.b[1, 0] = 1.0, -1.0  # push together along x (n points from 0 to 1)
+    from polysusp.sim.solver import solve_direct
+
+    Y = solve_direct(e.D, e.O, e.pi, e.pj, e.active, e.n_active, e.b)
+    w = Y[0, 0] - Y[1, 0]
+    assert w == pytest.approx(expected, rel=2e-6)
+
+
+@pytest.mark.parametrize("aB,dy_ref,contact", [(1.0, -0.49980, False), (4.0, -2.3325, True)])
+def test_two_sphere_encounter_in_shear(aB, dy_ref, contact):
+    """model.md 11.5: reversible equal pair, irreversible 1:4 pair (mu = 0)."""
+    x = np.array([[16.0, 30.25, 30.0], [23.0 + aB, 29.75, 30.0]])
+    e = Engine(x, np.array([1.0, aB]), (60, 60, 60),
+               ModelParams(mu=0.0, kn=1e4, kt=5e3, tc=1e-3, disp_max=1e-3))
+    touched = False
+    while e.strain < 25.0 - 1e-12:
+        e.step(max_dt=25.0 - e.strain)
+        touched |= bool(e.in_contact.any())
+    dy = e.x[1, 1] - e.x[0, 1]
+    assert dy == pytest.approx(dy_ref, abs=3e-4)
+    assert touched == contact
+
+
+def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
+    d = np.loadtxt(STATIC)
+    p = ModelParams(mu=0.2, kn=2000.0, disp_max=2e-3)
+    e = Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, p)
+    for _ in range(150):
+        e.step()
+        on = e.in_contact != 0
+        abar = 0.5 * (e.a[e.pi[on]] + e.a[e.pj[on]])
+        fn = p.kn * abar * (-e.gap[on])
+        ft = p.kt * abar * np.linalg.norm(e.xi[on], axis=1)
+        assert np.all(ft <= p.mu * fn * (1 + 1e-12) + 1e-15)
+        # stretch stays in the tangent plane
+        assert np.all(np.abs((e.xi[on] * e.nvec[on]).sum(axis=1)) < 1e-12)
+    assert on.sum() > 0
+    s = e.sample()
+    assert s.max_overlap > 0 and s.contact_number > 0
+    # contact, dashpot and lubrication forces are pairwise: sum of b's forces is zero, so
+    # sum_i a_i V_i = -(sum of the solver residual) <= sqrt(N) tol |b|
+    assert np.abs(e.b[:, :3].sum(axis=0)).max() < 1e-9 * np.abs(e.b).max()
+    bound = np.sqrt(e.N) * p.solver_tol * np.linalg.norm(e.b)
+    assert np.abs((e.a[:, None] * e.Y[:, :3]).sum(axis=0)).max() < bound
+    state = e.get_state()
+    e2 = Engine.from_state(state, p)
+    for _ in range(20):
+        e.step()
+        e2.step()
+    assert np.array_equal(e.x, e2.x) and e.strain == e2.strain
+    assert np.array_equal(e.xi, e2.xi)

@@ -1,0 +1,105 @@
+"""Assembled pair blocks: symmetry, definiteness, null space, frame invariance (model.md 3.10, 11.2)."""
+
+import numpy as np
+import pytest
+
+from polysusp.sim.geometry import CONTACT, LUB
+from polysusp.sim.resistance import assemble
+from polysusp.sim.solver import block_inverses, matvec, pcg, solve_direct, to_sparse
+
+
+def _two_sphere_system(ai, aj, n, kind=LUB, lam_one=True, sd=0.0, gap=None):
+    """Assemble one pair; with lam_one the gap is chosen so that Lambda_X = 1 is not needed:
+    we pass the gap directly and read the blocks."""
+    a = np.array([ai, aj], float)
+    s = ai + aj
+    n = np.asarray(n, float) / np.linalg.norm(n)
+    h = 0.01 if gap is None else gap
+    r = s + h
+    pi, pj = np.array([0]), np.array([1])
+    kinds = np.array([kind])
+    nvec = n[None, :].copy()
+    dvec = (r * n)[None, :].copy()
+    gaps = np.array([h])
+    xi = np.zeros((1, 3))
+    D = np.zeros((2, 6, 6))
+    O = np.zeros((1, 6, 6))
+    b = np.zeros((2, 6))
+    active = np.zeros(1, dtype=np.int64)
+    na = assemble(a, pi, pj, kinds, nvec, dvec, gaps, xi, 1e-3, True, sd, 8.0, np.log(1e3),
+                  2000.0, 1000.0, D, O, b, active)
+    R = to_sparse(D, O, pi, pj, active, na).toarray()
+    return R, b.ravel(), s, n
+
+
+RADII = [(1.0, 1.0), (1.0, 2.0), (1.0, 4.0), (2.0, 1.0)]
+
+
+@pytest.mark.parametrize("ai,aj", RADII)
+def test_pair_block_symmetric_psd_with_null_space_7(ai, aj):
+    rng = np.random.default_rng(1)
+    R, _, s, n = _two_sphere_system(ai, aj, rng.normal(size=3))
+    assert np.allclose(R, R.T, atol=1e-13)
+    ev = np.linalg.eigvalsh(R)
+    assert ev.min() > -1e-12 * ev.max()
+    assert np.sum(ev < 1e-10 * ev.max()) == 7
+
+
+@pytest.mark.parametrize("ai,aj", RADII)
+def test_rigid_motions_are_annihilated_and_strain_forcing_is_minus_affine_resistance(ai, aj):
+    rng = np.random.default_rng(2)
+    R, b, s, n = _two_sphere_system(ai, aj, rng.normal(size=3), gap=1e-12)
+    c = rng.normal(size=3)
+    trans = np.concatenate([c, np.zeros(3), c, np.zeros(3)])
+    assert np.abs(R @ trans).max() < 1e-9 * np.abs(R).max()
+    w = rng.normal(size=3)
+    rot = np.concatenate([np.zeros(3), w, np.cross(w, s * n), w])
+    assert np.abs(R @ rot).max() < 1e-9 * np.abs(R).max()
+    # frame invariance (3.6): b = -R (U_inf(x_i), Om_inf, U_inf(x_i + s n), Om_inf)
+    om = np.array([0, 0, -0.5])
+    xi_ = np.array([0.3, 0.7, -0.2])
+    xj_ = xi_ + s * n
+    u = lambda p: np.array([p[1], 0.0, 0.0])
+    aff = np.concatenate([u(xi_), om, u(xj_), om])
+    np.testing.assert_allclose(b, -R @ aff, atol=1e-8 * np.abs(b).max())
+
+
+def test_affine_sign_check_pushes_apart_on_compressional_axis():
+    R, b, s, n = _two_sphere_system(1.0, 1.0, [1.0, -1.0, 0.0])
+    F_i = b[:3]
+    assert np.dot(F_i, n) < 0  # pushes i away from j
+
+
+def test_pcg_matches_direct_and_matvec_matches_dense():
+    rng = np.random.default_rng(3)
+    N, M = 12, 30
+    pi = rng.integers(0, N - 1, M)
+    pj = np.minimum(pi + 1 + rng.integers(0, 3, M), N - 1)
+    keys = np.unique(pi * N + pj)
+    pi, pj = keys // N, keys % N
+    M = pi.size
+    a = rng.uniform(0.5, 2.0, N)
+    nvec = rng.normal(size=(M, 3))
+    nvec /= np.linalg.norm(nvec, axis=1)[:, None]
+    gaps = rng.uniform(1e-3, 0.2, M)
+    dvec = nvec * (a[pi] + a[pj] + gaps)[:, None]
+    kinds = np.full(M, LUB)
+    kinds[::5] = CONTACT
+    gaps[::5] *= -0.01
+    D, O, b = np.zeros((N, 6, 6)), np.zeros((M, 6, 6)), np.zeros((N, 6))
+    active = np.zeros(M, dtype=np.int64)
+    na = assemble(a, pi, pj, kinds, nvec, dvec, gaps, np.zeros((M, 3)), 1e-3, True, 1.0, 8.0,
+                  np.log(1e3), 2000.0, 1000.0, D, O, b, active)
+    R = to_sparse(D, O, pi, pj, active, na).toarray()
+    y = rng.normal(size=(N, 6))
+    out = np.zeros((N, 6))
+    matvec(D, O, pi, pj, active, na, y, out)
+    np.testing.assert_allclose(out.ravel(), R @ y.ravel(), rtol=1e-12, atol=1e-12)
+    Dinv = np.zeros_like(D)
+    assert block_inverses(D, Dinv) == -1
+    ysol = np.zeros((N, 6))
+    work = [np.zeros((N, 6)) for _ in range(4)]
+    it, res = pcg(D, O, pi, pj, active, na, Dinv, b, ysol, 1e-12, 5000, *work)
+    assert it > 0 and res < 1e-12
+    np.testing.assert_allclose(ysol, solve_direct(D, O, pi, pj, active, na, b), atol=1e-9)
+    assert np.all(np.linalg.eigvalsh(R) > 0)
