@@ -1,0 +1,85 @@
+"""Figure 2: relative viscosity (log scale) of bidisperse suspensions against zeta.
+
+Input: ``rheology.nc``. One curve per size ratio delta (default 2, 3, 4) at one phi
+(default 0.6); the monodisperse case closes each curve at zeta = 0 and 1 (size invariance of
+non-colloidal suspensions: all-small and all-large are the same monodisperse suspension).
+The zeta = 0.5 line is marked. Error bars: standard error over seeds (``eta_r_err``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from . import select, style
+
+
+def curve(ds: xr.Dataset, delta: float, phi: float, quantity: str = "eta_r",
+          with_mono: bool = True) -> dict:
+    """zeta, value, err, case of the bidisperse cases of one delta at one phi (sorted by
+    zeta, only simulated points), with the mono point at zeta = 0 and 1 if simulated."""
+    t = select.case_table(ds)
+    keep = (t["family"] == "bidisperse") & np.isclose(t["delta"], delta)
+    zs, vs, es, cs = [], [], [], []
+    for case, z in zip(t["case"][keep], t["zeta"][keep]):
+        v, e = select.values(ds, case, quantity, phi)
+        if np.isfinite(v):
+            zs.append(z), vs.append(float(v)), es.append(float(e)), cs.append(case)
+    if with_mono and "mono" in t["case"]:
+        v, e = select.values(ds, "mono", quantity, phi)
+        if np.isfinite(v):
+            for z in (0.0, 1.0):
+                zs.append(z), vs.append(float(v)), es.append(float(e)), cs.append("mono")
+    order = np.argsort(zs, kind="stable")
+    return {
+        "zeta": np.asarray(zs, dtype=float)[order],
+        "value": np.asarray(vs, dtype=float)[order],
+        "err": np.asarray(es, dtype=float)[order],
+        "case": np.asarray(cs, dtype=str)[order],
+    }
+
+
+def prepare(rheology: xr.Dataset, deltas=(2, 3, 4), phi: float = 0.6) -> dict:
+    """Curves of eta_r against zeta for each delta at ``phi`` (or the nearest lower phi the
+    tier has, with a note)."""
+    select.require(rheology, ("eta_r", "eta_r_err", "mask"), "rheology dataset")
+    notes: list[str] = []
+    t = select.case_table(rheology)
+    bi = [c for c, f in zip(t["case"], t["family"]) if f == "bidisperse"]
+    use_phi = select.pick_phi(rheology, bi + ["mono"] * ("mono" in t["case"]), phi, notes,
+                              "eta_r(zeta)")
+    curves = {}
+    for d in deltas:
+        c = curve(rheology, d, use_phi) if use_phi is not None else None
+        if c is None or not np.any(c["case"] != "mono"):
+            notes.append(f"no bidisperse runs with delta = {d:g}")
+            continue
+        curves[float(d)] = c
+    return {"phi": use_phi, "curves": curves, "notes": notes}
+
+
+def plot(prepared: dict, out_pdf, out_png) -> None:
+    """eta_r (log) against zeta, one marker/colour per delta, dashed zeta = 0.5 line."""
+    fig, ax = style.figure()
+    for i, (d, c) in enumerate(prepared["curves"].items()):
+        ax.errorbar(c["zeta"], c["value"], yerr=c["err"], color=style.series_color(i),
+                    marker=style.series_marker(i), capsize=2, label=rf"$\delta = {d:g}$")
+    ax.axvline(0.5, color="0.3", lw=1.6, ls="--", zorder=0)
+    ax.set_yscale("log")
+    ax.set_xlim(-0.03, 1.03)
+    ax.set_xlabel(r"$\zeta = \phi_l/\phi$")
+    ax.set_ylabel(style.label("eta_r"))
+    if prepared["phi"] is not None:
+        ax.set_title(rf"$\phi = {prepared['phi']:g}$")
+    if prepared["curves"]:
+        ax.legend()
+    style.figure_note(fig, prepared["notes"])
+    style.save_figure(fig, out_pdf, out_png)
+
+
+def make(rheology: str, out_pdf: str, out_png: str, **options) -> dict:
+    """Read ``rheology.nc``, prepare and plot; returns the prepared data."""
+    with xr.open_dataset(rheology) as ds:
+        prepared = prepare(ds.load(), **options)
+    plot(prepared, out_pdf, out_png)
+    return prepared

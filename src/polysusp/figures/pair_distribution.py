@@ -1,0 +1,104 @@
+"""Figure 4: pair distribution functions g_ss, g_ls, g_ll in the flow-gradient plane.
+
+Input: ``pair_distribution.nc`` (dims case, pair, x, y; bin centres in small-particle radii;
+coordinate ``zeta`` on case). A 3 x 5 grid: rows ss, ls, ll; columns the zeta values
+(default 0.15, 0.35, 0.5, 0.65, 0.85) of delta = 2 at phi = 0.6; one shared colour scale.
+x (flow) is horizontal and y (gradient) vertical, so that with U = y e_x the compressional
+quadrants are the 2nd and 4th, as in the paper.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from . import select, style
+
+PAIRS = ("ss", "ls", "ll")
+PAIR_LABELS = {"ss": r"$g_{\mathrm{s-s}}$", "ls": r"$g_{\mathrm{l-s}}$", "ll": r"$g_{\mathrm{l-l}}$"}
+
+
+def prepare(pairdist: xr.Dataset, zetas=(0.15, 0.35, 0.5, 0.65, 0.85), delta: float = 2,
+            vmax: float | None = None, tol: float = 0.02) -> dict:
+    """``g[pair][k]`` (2-D array over x, y, or None when zeta number k is missing), the bin
+    centres ``x``, ``y`` and a shared colour range ``(0, vmax)`` (default: the largest 99.5th
+    percentile of all panels)."""
+    select.require(pairdist, ("g",), "pair distribution dataset")
+    notes: list[str] = []
+    cases = np.asarray(pairdist["case"].values).astype(str)
+    keep = np.array([c.startswith(f"bi_d{delta:g}_") for c in cases])
+    if "zeta" in pairdist.variables:
+        case_zeta = np.asarray(pairdist["zeta"].values, dtype=float)
+    else:
+        case_zeta = np.array([float(c.split("_z")[-1]) for c in cases])
+    case_zeta = np.where(keep, case_zeta, np.nan)
+    g = {p: [] for p in PAIRS}
+    found = []
+    for z in zetas:
+        i = select.nearest(case_zeta, z, tol)
+        found.append(None if i is None else str(cases[i]))
+        for p in PAIRS:
+            if i is None or p not in pairdist["pair"].values:
+                g[p].append(None)
+            else:
+                g[p].append(np.asarray(pairdist["g"].sel(case=cases[i], pair=p)
+                                       .transpose("x", "y").values, dtype=float))
+    lost = [f"{z:g}" for z, c in zip(zetas, found) if c is None]
+    if lost:
+        notes.append(f"no pair distribution for delta = {delta:g} at zeta = " + ", ".join(lost))
+    if vmax is None:
+        tops = [np.nanpercentile(a, 99.5) for p in PAIRS for a in g[p] if a is not None]
+        vmax = float(max(tops)) if tops else 1.0
+    phi = pairdist.attrs.get("phi")
+    return {
+        "x": np.asarray(pairdist["x"].values, dtype=float),
+        "y": np.asarray(pairdist["y"].values, dtype=float),
+        "zetas": [float(z) for z in zetas], "cases": found, "g": g,
+        "vmin": 0.0, "vmax": float(vmax), "delta": float(delta),
+        "phi": None if phi is None else float(phi), "notes": notes,
+    }
+
+
+def plot(prepared: dict, out_pdf, out_png) -> None:
+    """3 x 5 colour maps with one colour bar; panels a)-o) row by row."""
+    nz = len(prepared["zetas"])
+    fig, axes = style.figure(ncols=nz, nrows=3, width=style.DOUBLE_COLUMN, aspect=1.0,
+                             sharex=True, sharey=True, squeeze=False)
+    mesh = None
+    x, y = prepared["x"], prepared["y"]
+    for r, p in enumerate(PAIRS):
+        for k, z in enumerate(prepared["zetas"]):
+            ax = axes[r, k]
+            a = prepared["g"][p][k]
+            if a is None:
+                ax.text(0.5, 0.5, "no data", transform=ax.transAxes, ha="center", va="center")
+            else:
+                mesh = ax.pcolormesh(x, y, a.T, shading="nearest", cmap="viridis",
+                                     vmin=prepared["vmin"], vmax=prepared["vmax"],
+                                     rasterized=True)
+            ax.set_aspect("equal")
+            ax.minorticks_off()
+            if r == 0:
+                ax.set_title(rf"$\zeta = {z:g}$")
+            if k == 0:
+                ax.set_ylabel(PAIR_LABELS[p] + "\n" + style.label("y_small"))
+            if r == 2:
+                ax.set_xlabel(style.label("x_small"))
+            style.panel_label(ax, "abcdefghijklmnopqrstuvwxyz"[r * nz + k] + ")", color="w",
+                              fontsize=7)
+    if mesh is not None:
+        fig.colorbar(mesh, ax=axes, shrink=0.8, label=style.label("g"))
+    title = rf"$\delta = {prepared['delta']:g}$"
+    if prepared["phi"] is not None:
+        title += rf", $\phi = {prepared['phi']:g}$"
+    fig.suptitle(title, fontsize=9)
+    style.figure_note(fig, prepared["notes"])
+    style.save_figure(fig, out_pdf, out_png)
+
+
+def make(pair_distribution: str, out_pdf: str, out_png: str, **options) -> dict:
+    """Read ``pair_distribution.nc``, prepare and plot; returns the prepared data."""
+    with xr.open_dataset(pair_distribution) as ds:
+        prepared = prepare(ds.load(), **options)
+    plot(prepared, out_pdf, out_png)
+    return prepared

@@ -1,0 +1,99 @@
+"""prepare() of figures 2, 3, 5, 7, 9: the plotted arrays are the dataset's values."""
+
+import numpy as np
+import pytest
+
+from polysusp.figures import bidisperse_rheology, collapse, collapse_poly, eta_zeta, poly_rheology
+
+
+def test_eta_zeta_points_are_dataset_values(rheology):
+    p = eta_zeta.prepare(rheology, deltas=(2, 3, 4), phi=0.6)
+    assert p["phi"] == 0.6
+    c = p["curves"][3.0]
+    assert np.all(np.diff(c["zeta"]) >= 0)
+    for z, v, e, case in zip(c["zeta"], c["value"], c["err"], c["case"]):
+        assert v == rheology["eta_r"].sel(case=case, phi=0.6).item()
+        assert e == rheology["eta_r_err"].sel(case=case, phi=0.6).item()
+        if case == "mono":
+            assert z in (0.0, 1.0)
+        else:
+            assert z == rheology["zeta"].sel(case=case).item()
+    assert list(c["case"]).count("mono") == 2
+    assert len(c["zeta"]) == 5 + 2
+
+
+def test_eta_zeta_drops_unsimulated_point(rheology):
+    c = eta_zeta.prepare(rheology)["curves"][4.0]
+    assert "bi_d4_z0.85" not in c["case"]
+    assert np.all(np.isfinite(c["value"])) and np.all(np.isfinite(c["err"]))
+
+
+def test_eta_zeta_missing_phi_and_delta_give_notes(rheology):
+    p = eta_zeta.prepare(rheology, deltas=(2, 7), phi=0.64)
+    assert p["phi"] == 0.6
+    assert any("phi = 0.64" in n for n in p["notes"])
+    assert any("delta = 7" in n for n in p["notes"])
+    assert 7.0 not in p["curves"]
+
+
+def test_bidisperse_rheology_four_quantities(rheology):
+    p = bidisperse_rheology.prepare(rheology, delta=3)
+    assert set(p["panels"]) == {"eta_r", "N1", "N2", "Pi"}
+    assert sorted(p["panels"]["N2"]) == [0.5, 0.55, 0.58, 0.6]
+    c = p["panels"]["Pi"][0.55]
+    for case, v, e in zip(c["case"], c["value"], c["err"]):
+        assert v == rheology["Pi"].sel(case=case, phi=0.55).item()
+        assert e == rheology["Pi_err"].sel(case=case, phi=0.55).item()
+
+
+def test_collapse_reduced_fraction_uses_fitted_phi_m(rheology, fits):
+    p = collapse.prepare(rheology, fits, deltas=(2, 3, 4), zeta=0.65)
+    assert [s["case"] for s in p["series"]] == ["mono", "bi_d2_z0.65", "bi_d3_z0.65",
+                                               "bi_d4_z0.65"]
+    for s in p["series"]:
+        pm = fits["phi_m"].sel(case=s["case"]).item()
+        np.testing.assert_array_equal(s["x"], s["phi"] / pm)
+        np.testing.assert_array_equal(s["value"], rheology["eta_r"].sel(case=s["case"]).values)
+        np.testing.assert_allclose(s["xerr"], s["phi"] / pm**2 * 0.003)
+
+
+def test_maron_pierce_curve():
+    assert collapse.maron_pierce(0.0) == 1.0
+    assert collapse.maron_pierce(0.5) == pytest.approx(4.0)
+
+
+def test_collapse_notes_missing_fit(rheology, fits):
+    p = collapse.prepare(rheology, fits.drop_sel(case="bi_d2_z0.65"))
+    assert any("bi_d2_z0.65: no Maron-Pierce fit" in n for n in p["notes"])
+
+
+def test_collapse_poly_adds_polydisperse_cases_without_n2000(rheology, fits):
+    p = collapse_poly.prepare(rheology, fits)
+    cases = [s["case"] for s in p["series"]]
+    assert "normal_a0.20" in cases and "lognormal_a0.30" in cases
+    assert "normal_a0.20_N2000" not in cases
+    assert not any(c.startswith("eqbi") for c in cases)
+    s = p["series"][cases.index("lognormal_a0.10")]
+    assert s["alpha"] == 0.1
+    np.testing.assert_array_equal(s["value"], rheology["eta_r"].sel(case="lognormal_a0.10"))
+
+
+def test_poly_rheology_poly_and_equivalent(rheology):
+    p = poly_rheology.prepare(rheology)
+    pair = p["panels"][("N1", "lognormal")][0.58]
+    assert pair["poly"]["case"][0] == "mono" and pair["poly"]["alpha"][0] == 0.0
+    assert all(c.startswith("eqbi_lognormal") for c in pair["eqbi"]["case"][1:])
+    assert "normal_a0.20_N2000" not in p["panels"][("eta_r", "normal")][0.6]["poly"]["case"]
+    for case, a, v, e in zip(pair["eqbi"]["case"], pair["eqbi"]["alpha"], pair["eqbi"]["value"],
+                             pair["eqbi"]["err"]):
+        assert v == rheology["N1"].sel(case=case, phi=0.58).item()
+        assert e == rheology["N1_err"].sel(case=case, phi=0.58).item()
+        assert a == (0.0 if case == "mono" else rheology["alpha"].sel(case=case).item())
+    assert p["notes"] == []
+
+
+def test_poly_rheology_without_polydisperse_says_so(rheology):
+    bi_only = rheology.sel(case=[c for c in rheology["case"].values if "normal" not in c])
+    p = poly_rheology.prepare(bi_only)
+    assert any("no normal runs" in n for n in p["notes"])
+    assert any("no lognormal runs" in n for n in p["notes"])
