@@ -190,3 +190,12 @@ def save_figure(fig, pdf_path: str | os.PathLike, png_path: str | os.PathLike | 
         fig.savefig(png_path, format="png", metadata=PNG_METADATA)
     if close:
         plt.close(fig)
+
+
+def figure_note(fig, notes) -> None:
+    """Write the notes of a figure (what the tier lacks, what was substituted) below it,
+    in small red text, so that a figure drawn from incomplete data says so."""
+    notes = [n for n in notes if n]
+    if notes:
+        fig.text(0.5, -0.01, "Note: " + "; ".join(notes), ha="center", va="top", fontsize=6.5,
+                 color="#A00000", wrap=True)
