@@ -1,0 +1,224 @@
+"""``polysusp simulate``: one LF-DEM run from the command line (option names are used by scripts).
+
+Radii from exactly one of ``--radii FILE`` (psd-stage netCDF with a ``radius`` variable, or a
+text file with one radius per line), ``--bidisperse DELTA ZETA`` (mean radius 1) or ``--mono``
+(a = 1), with ``--n`` and ``--phi``; or a given configuration ``--init-config FILE`` (LF_DEM
+text format, whose radii and box take the place of the radius options, --n and --phi).
+Writes the run file ``-o FILE.nc`` (see :mod:`polysusp.sim.run`). Exit 2 on bad options,
+3 on a numerical failure (no run file then).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UserError
+
+
+def register(subparsers) -> None:
+    """Add the ``simulate`` sub-command."""
+    p = subparsers.add_parser(
+        "simulate", help="run one LF-DEM simulation and write its run file (netCDF)",
+        description="Shear a suspension of rigid spheres (lubrication + frictional contacts, "
+                    "Lees-Edwards cell) and write time series, per-particle stresses and pair "
+                    "histograms to a netCDF run file.")
+    src = p.add_argument_group("radii and configuration (give exactly one radius source, or --init-config)")
+    src.add_argument("--radii", metavar="FILE",
+                     help="radius set: psd-stage netCDF (variable 'radius') or text, one radius per line")
+    src.add_argument("--bidisperse", nargs=2, type=float, metavar=("DELTA", "ZETA"),
+                     help="bidisperse radii: size ratio a_l/a_s and large-particle volume fraction "
+                          "phi_l/phi (mean radius 1)")
+    src.add_argument("--mono", action="store_true", help="monodisperse, radius 1")
+    src.add_argument("--n", type=int, help="number of particles (with --bidisperse / --mono)")
+    src.add_argument("--phi", type=float, help="volume fraction, in (0, 0.74)")
+    src.add_argument("--init-config", metavar="FILE",
+                     help="start from this LF_DEM configuration file (its radii and box replace "
+                          "the radius options, --n and --phi)")
+    src.add_argument("--seed", type=int, default=0, help="seed of the random initial configuration (0)")
+
+    run = p.add_argument_group("run")
+    run.add_argument("--strain", type=float, required=True,
+                     help="run length in strain units; 0 computes only the stress of the initial "
+                          "configuration")
+    run.add_argument("--transient", type=float, default=2.0,
+                     help="strain discarded from the per-particle and pair averages (2; < --strain)")
+    run.add_argument("--sample-interval", type=float, default=0.01,
+                     help="strain between samples (0.01)")
+    run.add_argument("--snapshots", type=int, default=0,
+                     help="number of configuration snapshots stored in the run file (0)")
+    run.add_argument("--threads", type=int, help="numba threads (default: numba's default)")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar or log lines")
+
+    mod = p.add_argument_group("model (docs/model.md; units 6 pi eta0 a gammadot)")
+    mod.add_argument("--mu", type=float, default=0.2, help="friction coefficient (0.2)")
+    mod.add_argument("--kn", type=float,
+                     help="normal spring constant (default: stiffness rule polysusp.sim.run.default_kn(phi))")
+    mod.add_argument("--kt", type=float, help="tangential spring constant (default kn/2)")
+    mod.add_argument("--tc", type=float, default=1e-3,
+                     help="normal contact relaxation time in strain (1e-3; <= 0: lubrication at contact)")
+    mod.add_argument("--disp-max", type=float, default=1e-3,
+                     help="largest non-affine displacement per step, in a_ref (1e-3)")
+    mod.add_argument("--sd-coeff", type=float, default=1.0, help="one-body Stokes drag factor (1)")
+    mod.add_argument("--lubrication", choices=("tangential", "normal"), default="tangential",
+                     help="lubrication model (tangential)")
+    mod.add_argument("--rot-stresslet", choices=("lfdem", "jeffrey"), default="lfdem",
+                     help="rotational stresslet: LF_DEM's Y^M or Jeffrey's Y^H (lfdem)")
+    mod.add_argument("--solver", choices=("pcg", "direct"), default="pcg",
+                     help="linear solver (pcg)")
+
+    out = p.add_argument_group("output and restarts")
+    out.add_argument("-o", "--output", required=True, metavar="FILE.nc", help="run file to write")
+    out.add_argument("--write-config", metavar="FILE",
+                     help="also write the final configuration in LF_DEM format")
+    out.add_argument("--checkpoint", metavar="FILE", help="checkpoint file (default <output>.ckpt)")
+    out.add_argument("--checkpoint-every", type=float, default=300.0, metavar="SECONDS",
+                     help="wall seconds between checkpoints (300)")
+    out.add_argument("--resume", action="store_true",
+                     help="continue from the checkpoint if a valid one exists")
+    p.set_defaults(func=main)
+
+
+def read_radii(path) -> np.ndarray:
+    """Radii from a psd-stage netCDF file (variable ``radius``) or a text file [a_ref]."""
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"radius file {path} does not exist.")
+    with open(path, "rb") as fh:
+        head = fh.read(8)
+    if head[:3] == b"CDF" or head[:8] == b"\x89HDF\r\n\x1a\n":
+        import xarray as xr
+
+        try:
+            with xr.open_dataset(path) as ds:
+                if "radius" not in ds:
+                    raise UserError(f"radius file {path} has no variable 'radius'.")
+                a = np.asarray(ds["radius"].values, dtype=np.float64).ravel()
+        except (OSError, ValueError) as exc:
+            raise UserError(f"cannot read radius file {path}: {exc}") from exc
+    else:
+        try:
+            a = np.loadtxt(path, dtype=np.float64, comments="#", ndmin=1)
+        except ValueError as exc:
+            raise UserError(f"radius file {path} is not one number per line: {exc}") from exc
+        if a.ndim != 1:
+            raise UserError(f"radius file {path} must hold one radius per line (found {a.shape[1]} columns).")
+    if a.size < 2:
+        raise UserError(f"radius file {path} holds {a.size} radii; a run needs at least 2.")
+    if not np.all(np.isfinite(a)) or not np.all(a > 0):
+        bad = int(np.flatnonzero(~(np.isfinite(a) & (a > 0)))[0])
+        raise UserError(f"radius file {path}: radius #{bad} is {a[bad]}; all radii must be positive.")
+    return a
+
+
+def _radius_set(args) -> tuple[np.ndarray, float, dict]:
+    """(radii, phi, metadata) from the radius options."""
+    sources = [name for name, given in (("--radii", args.radii is not None),
+                                        ("--bidisperse", args.bidisperse is not None),
+                                        ("--mono", args.mono)) if given]
+    if len(sources) != 1:
+        raise UserError("give exactly one of --radii FILE, --bidisperse DELTA ZETA, --mono, or "
+                        f"--init-config FILE (got {', '.join(sources) or 'none'}).")
+    if args.phi is None:
+        raise UserError("--phi is required (volume fraction, e.g. --phi 0.55).")
+    if args.n is not None and args.n < 2:
+        raise UserError(f"--n must be at least 2 (got {args.n}).")
+    meta: dict = {}
+    if args.radii is not None:
+        a = read_radii(args.radii)
+        if args.n is not None and args.n != a.size:
+            raise UserError(f"--n {args.n} disagrees with the {a.size} radii in {args.radii}; "
+                            f"drop --n or use a matching radius file.")
+        meta.update(radius_source=f"file:{Path(args.radii).name}", family="file")
+    else:
+        if args.n is None:
+            raise UserError(f"--n is required with {sources[0]} (number of particles).")
+        if args.mono:
+            a = np.ones(args.n)
+            meta.update(radius_source="mono", family="mono")
+        else:
+            from ..psd import bidisperse_radii
+
+            delta, zeta = args.bidisperse
+            a, zeta_real = bidisperse_radii(delta, zeta, args.n)
+            meta.update(radius_source="bidisperse", family="bidisperse", delta=float(delta),
+                        zeta=float(zeta), zeta_realised=float(zeta_real))
+    return np.asarray(a, dtype=np.float64), float(args.phi), meta
+
+
+def _init_config(args):
+    """(radii, phi, x, box, metadata) from --init-config."""
+    from . import io as sim_io
+
+    path = Path(args.init_config)
+    if not path.is_file():
+        raise UserError(f"configuration file {path} does not exist.")
+    conf = sim_io.read_lfdem_config(path)
+    x, a, box = conf["x"], conf["a"], conf["box"]
+    phi = float(np.sum(4.0 / 3.0 * math.pi * np.asarray(a) ** 3) / np.prod(box))
+    ignored = [o for o, g in (("--radii", args.radii), ("--bidisperse", args.bidisperse),
+                              ("--mono", args.mono or None), ("--n", args.n),
+                              ("--phi", args.phi)) if g is not None]
+    if ignored:
+        print(f"simulate: {', '.join(ignored)} ignored: radii and box come from {path.name}",
+              file=sys.stderr)
+    meta = {"radius_source": f"config:{path.name}", "family": "config",
+            "init_config": path.name}
+    return np.asarray(a, dtype=np.float64), phi, np.asarray(x, dtype=np.float64), tuple(box), meta
+
+
+def build_spec(args):
+    """RunSpec from parsed options (raises UserError on bad options)."""
+    from .params import ModelParams
+    from .run import RunSpec, default_kn
+
+    x = box = None
+    if args.init_config:
+        a, phi, x, box, meta = _init_config(args)
+    else:
+        a, phi, meta = _radius_set(args)
+    if not (0.0 < phi < 0.74):
+        raise UserError(f"--phi must lie in (0, 0.74) (got {phi:g}).")
+    if args.kn is None:
+        kn = default_kn(phi)
+        meta["kn_rule"] = "default_kn(phi): 1e4 (eta_MP(phi)/eta_MP(0.5)), phi_m=0.624, in [1e4, 3e5]"
+    else:
+        kn = args.kn
+        meta["kn_rule"] = "given"
+    params = ModelParams(mu=args.mu, kn=kn, kt=args.kt, tc=args.tc, disp_max=args.disp_max,
+                         sd_coeff=args.sd_coeff, lubrication=args.lubrication,
+                         rot_stresslet=args.rot_stresslet, solver=args.solver)
+    return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
+                   transient=args.transient, sample_interval=args.sample_interval, x=x, box=box,
+                   snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,
+                   write_config=args.write_config, metadata=meta)
+
+
+def _set_threads(n):
+    if n is None:
+        return
+    import numba
+
+    limit = numba.config.NUMBA_NUM_THREADS
+    if not 1 <= n <= limit:
+        raise UserError(f"--threads must be between 1 and {limit} on this machine (got {n}).")
+    numba.set_num_threads(n)
+
+
+def main(args: argparse.Namespace) -> int:
+    """Entry point of ``polysusp simulate``."""
+    from .run import run_simulation
+
+    _set_threads(args.threads)
+    spec = build_spec(args)
+    out = Path(args.output)
+    if out.suffix != ".nc":
+        raise UserError(f"-o/--output must end in .nc (got {out}).")
+    path = run_simulation(spec, out, checkpoint_path=args.checkpoint, resume=args.resume,
+                          progress=not args.no_progress)
+    print(f"simulate: wrote {path}", file=sys.stderr)
+    return 0

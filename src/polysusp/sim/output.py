@@ -1,0 +1,152 @@
+"""The run file: one netCDF file per simulation (layout: docs/design.md, "Run file").
+
+``build_run_dataset(...)`` assembles the xarray.Dataset, ``write_run_file(ds, path)`` writes it
+atomically (temporary name in the same directory, fsync, ``os.replace``), so a partial file is
+never taken for a finished one. Units: stresses in eta0 gammadot; per-particle stresslets
+``6 pi S`` in eta0 gammadot a_ref^3; lengths in a_ref (the number-mean radius, or the radii as
+given in an initial-configuration file). Every variable has CF-style ``units`` and
+``long_name``. No wall-clock times or host names are stored, so the same inputs give the same
+bytes.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import tempfile
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .. import __version__
+
+#: time-series variables: name -> (units, long_name)
+SERIES = {
+    "eta_r": ("1", "relative viscosity sigma_xy / (eta0 gammadot), solvent included"),
+    "N1": ("eta0 gammadot", "first normal stress difference sigma_xx - sigma_yy"),
+    "N2": ("eta0 gammadot", "second normal stress difference sigma_yy - sigma_zz"),
+    "Pi": ("eta0 gammadot", "particle pressure -(1/3) tr sigma^p"),
+    "eta_r_hyd": ("1", "hydrodynamic part of eta_r (includes the solvent 1)"),
+    "eta_r_con": ("1", "contact part of eta_r"),
+    "N1_hyd": ("eta0 gammadot", "hydrodynamic part of N1"),
+    "N1_con": ("eta0 gammadot", "contact part of N1"),
+    "N2_hyd": ("eta0 gammadot", "hydrodynamic part of N2"),
+    "N2_con": ("eta0 gammadot", "contact part of N2"),
+    "Pi_hyd": ("eta0 gammadot", "hydrodynamic part of Pi"),
+    "Pi_con": ("eta0 gammadot", "contact part of Pi"),
+    "max_overlap": ("1", "largest overlap delta / abar over contacts"),
+    "mean_overlap": ("1", "mean overlap delta / abar over contacts"),
+    "contact_number": ("1", "contacts per particle, 2 n_contacts / N"),
+    "dt": ("1", "last adaptive time step before the sample, in strain (NaN at the first sample)"),
+    "n_steps": ("1", "time steps taken since the start of the run"),
+}
+
+#: stresslet components stored per particle (symmetric tensor)
+COMPONENTS = ("xx", "xy", "xz", "yy", "yz", "zz")
+_IDX = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+
+
+def tensor_components(s: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) tensors -> (N, 6) components in the order of :data:`COMPONENTS`."""
+    s = np.asarray(s)
+    return np.stack([s[:, i, j] for i, j in _IDX], axis=1)
+
+
+@lru_cache(maxsize=1)
+def git_commit() -> str:
+    """Commit hash of the source tree holding this package (``-dirty`` if modified), or
+    ``unknown`` outside a git checkout."""
+    here = Path(__file__).resolve().parent
+    try:
+        rev = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,
+                             text=True, timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "."],
+                               cwd=here.parent, capture_output=True, text=True, timeout=10,
+                               check=True).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return rev + ("-dirty" if dirty else "")
+
+
+def attr_value(v):
+    """Value accepted as a netCDF attribute (bools -> int, None -> 'none', sequences -> arrays)."""
+    if v is None:
+        return "none"
+    if isinstance(v, (bool, np.bool_)):
+        return int(v)
+    if isinstance(v, (int, float, str, np.integer, np.floating)):
+        return v
+    if isinstance(v, (list, tuple, np.ndarray)):
+        arr = np.asarray(v)
+        if arr.dtype.kind in "US":
+            return ", ".join(str(e) for e in arr.ravel())
+        if arr.dtype.kind == "b":
+            arr = arr.astype(np.int8)
+        return arr
+    return str(v)
+
+
+def build_run_dataset(*, strain, series: dict, radius, stress_hyd, stress_con, n_avg: int,
+                      pair: xr.Dataset | None, snapshot_x, snapshot_strain, attrs: dict
+                      ) -> xr.Dataset:
+    """Assemble the run Dataset.
+
+    strain (T,): sample strains; series: name -> (T,) arrays (keys of :data:`SERIES`);
+    radius (N,) [a_ref]; stress_hyd/stress_con (N, 6): time-averaged 6 pi S after the transient
+    [eta0 gammadot a_ref^3]; n_avg: number of samples in that average; pair: the
+    :meth:`PairHistogram.result` Dataset (or None); snapshot_x (K, N, 3) [a_ref];
+    snapshot_strain (K,); attrs: run attributes (parameters, seed, ...).
+    """
+    data = {}
+    for name, (units, long_name) in SERIES.items():
+        values = np.asarray(series[name])
+        data[name] = ("time", values, {"units": units, "long_name": long_name})
+    comp_attrs = {"units": "eta0 gammadot a_ref3", "n_samples": int(n_avg)}
+    data["radius"] = ("particle", np.asarray(radius, dtype=np.float64),
+                      {"units": "a_ref", "long_name": "particle radius"})
+    data["stress_hyd"] = (("particle", "component"), np.asarray(stress_hyd, dtype=np.float64), {
+        **comp_attrs, "long_name": "time-averaged hydrodynamic stresslet 6 pi S^H after the transient"})
+    data["stress_con"] = (("particle", "component"), np.asarray(stress_con, dtype=np.float64), {
+        **comp_attrs, "long_name": "time-averaged contact stresslet 6 pi S^C after the transient"})
+    data["snapshot_x"] = (("snapshot", "particle", "xyz"), np.asarray(snapshot_x, dtype=np.float64),
+                          {"units": "a_ref", "long_name": "particle positions (x flow, y gradient, z vorticity)"})
+    data["snapshot_strain"] = ("snapshot", np.asarray(snapshot_strain, dtype=np.float64),
+                               {"units": "1", "long_name": "strain of the snapshot"})
+    ds = xr.Dataset(
+        data,
+        coords={
+            "strain": ("time", np.asarray(strain, dtype=np.float64),
+                       {"units": "1", "long_name": "accumulated shear strain (= time * gammadot)"}),
+            "component": ("component", np.array(COMPONENTS),
+                          {"long_name": "symmetric tensor component (x flow, y gradient, z vorticity)"}),
+            "xyz": ("xyz", np.array(["x", "y", "z"]), {"long_name": "Cartesian axis"}),
+        },
+    )
+    if pair is not None:
+        ds = xr.merge([ds, pair], combine_attrs="drop_conflicts")
+    base = {"title": "polysusp LF-DEM run", "Conventions": "CF-1.8",
+            "polysusp_version": __version__, "git_commit": git_commit()}
+    ds.attrs = {k: attr_value(v) for k, v in {**base, **attrs}.items()}
+    return ds
+
+
+def write_run_file(ds: xr.Dataset, path) -> Path:
+    """Write ``ds`` to ``path`` through a temporary file and an atomic rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
+                if ds[name].dtype.kind in "fiu"}
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=encoding)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path

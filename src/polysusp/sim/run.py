@@ -1,0 +1,410 @@
+"""The run driver: shear a configuration to a given strain, sample, checkpoint, write the run file.
+
+Contract
+--------
+``run_simulation(spec, out_path, checkpoint_path=None, resume=False, progress=True)`` -> path of
+the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.output`).
+
+* Samples are taken at the nominal strains ``k * sample_interval`` (k = 0 .. n), the last one
+  at ``spec.strain``; every step is shortened (``engine.step(max_dt)``) so that the run lands
+  on these strains. Sample 0 is the given configuration before any step, so ``strain = 0``
+  gives the instantaneous stress of the initial configuration (model.md 11.4).
+* Samples at nominal strain >= ``transient`` enter the time-averaged per-particle stresslets and
+  the pair histograms (:mod:`.pairhist`); with ``strain = 0`` the single sample is used.
+* Every ``checkpoint_every`` seconds of wall time (and on SIGTERM, e.g. a cluster wall-time
+  limit) the full state is written atomically to the checkpoint (:mod:`.checkpoint`): the
+  engine state, the sample accumulators and counters. The driver draws no random numbers
+  (the random initial configuration is regenerated from the seed only when starting afresh).
+  ``resume=True`` continues from a valid checkpoint (none, or a corrupt one: start afresh with a
+  warning), and the run file then equals that of an uninterrupted run bit for bit, provided the
+  engine's ``from_state`` restores its state exactly.
+* A :class:`~polysusp.errors.SimulationError` (NaN, runaway overlap, solver failure) ends the
+  run: no run file is written and the last checkpoint is kept. After a successful run the
+  checkpoint is removed.
+
+Units: lengths in a_ref, time = strain, stresses in eta0 gammadot (docs/design.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+import os
+import signal
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import SimulationError, UserError
+from .checkpoint import read_checkpoint, write_checkpoint
+from .output import SERIES, build_run_dataset, tensor_components, write_run_file
+from .pairhist import PairHistogram
+from .progress import Progress
+
+#: Maron-Pierce maximum packing (monodisperse, mu = 0.2; Pednekar et al. 2018) used by the
+#: stiffness rule.
+PHI_M_MONO = 0.624
+KN_REF, PHI_REF, KN_MIN, KN_MAX = 1.0e4, 0.5, 1.0e4, 3.0e5
+
+SIX_PI = 6.0 * math.pi
+SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps")]
+
+
+def default_kn(phi: float) -> float:
+    """Default normal stiffness kn [6 pi eta0 a_ref gammadot] for volume fraction ``phi``.
+
+    Contact forces scale with the stress, so at a fixed target overlap kn ~ eta_r (model.md 4.8).
+    Rule: ``kn = 1e4 * eta_MP(phi) / eta_MP(0.5)`` with the monodisperse Maron-Pierce viscosity
+    ``eta_MP = (1 - phi/0.624)^-2``, clipped to ``[1e4, 3e5]``: 1e4 up to phi = 0.5, 2.8e4 at
+    0.55, 2.7e5 at 0.60 (the range model.md 4.8 calls typical). Polydisperse systems have lower
+    viscosity, so this errs on the stiff side; the stiffness convergence check of issue 3 must
+    confirm it. kt defaults to kn / 2.
+    """
+    phi = float(phi)
+    if not phi < PHI_M_MONO:
+        return KN_MAX
+    ratio = ((1.0 - PHI_REF / PHI_M_MONO) / (1.0 - phi / PHI_M_MONO)) ** 2
+    return float(min(KN_MAX, max(KN_MIN, KN_REF * ratio)))
+
+
+@dataclass(frozen=True, eq=False)
+class RunSpec:
+    """Everything that defines one run (the run file is a function of it).
+
+    a: radii (N,) [a_ref]; phi: volume fraction (for the random start, and recorded);
+    strain: run length; params: the engine's ModelParams; seed: of the random configuration;
+    transient: strain discarded from the averages (< strain unless strain = 0);
+    sample_interval: strain between samples; x, box: initial positions (N, 3) and box
+    (Lx, Ly, Lz) [a_ref] (None: random configuration from ``sim.initial``); snapshots: number
+    of stored configurations (evenly spaced, the last at the end); checkpoint_every: wall
+    seconds between checkpoints; write_config: LF_DEM file for the final configuration;
+    pair_r_max [small radii] / pair_bin [small radii]: histogram range and cell size;
+    metadata: extra attributes for the run file (radius source, delta, zeta, ...).
+    """
+
+    a: np.ndarray
+    phi: float
+    strain: float
+    params: object
+    seed: int = 0
+    transient: float = 2.0
+    sample_interval: float = 0.01
+    x: np.ndarray | None = None
+    box: tuple | None = None
+    snapshots: int = 0
+    checkpoint_every: float = 300.0
+    write_config: str | None = None
+    pair_r_max: float | None = None
+    pair_bin: float = 0.1
+    metadata: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        a = np.ascontiguousarray(self.a, dtype=np.float64)
+        object.__setattr__(self, "a", a)
+        if a.ndim != 1 or a.size < 2:
+            raise UserError(f"a run needs at least 2 particles (got {a.size}).")
+        if not np.all(np.isfinite(a)) or not np.all(a > 0):
+            raise UserError("all particle radii must be positive and finite; check the radius input.")
+        if not (math.isfinite(self.strain) and self.strain >= 0):
+            raise UserError(f"--strain must be >= 0 (got {self.strain}).")
+        if not (math.isfinite(self.sample_interval) and self.sample_interval > 0):
+            raise UserError(f"--sample-interval must be > 0 (got {self.sample_interval}).")
+        if not (math.isfinite(self.transient) and self.transient >= 0):
+            raise UserError(f"--transient must be >= 0 (got {self.transient}).")
+        if self.strain > 0 and not self.transient < self.strain:
+            raise UserError(f"--transient {self.transient:g} must be shorter than --strain "
+                            f"{self.strain:g}; lower it or run longer.")
+        n = self.strain / self.sample_interval
+        if self.strain > 0 and abs(n - round(n)) > 1e-6 * max(1.0, n):
+            raise UserError(f"--strain {self.strain:g} must be a multiple of --sample-interval "
+                            f"{self.sample_interval:g}.")
+        if self.x is None:
+            if not (0.0 < self.phi < 0.74):
+                raise UserError(f"--phi must lie in (0, 0.74) (got {self.phi}).")
+        else:
+            x = np.ascontiguousarray(self.x, dtype=np.float64)
+            if x.shape != (a.size, 3):
+                raise UserError(f"initial positions have shape {x.shape}, expected ({a.size}, 3).")
+            if self.box is None or len(self.box) != 3 or not all(b > 0 for b in self.box):
+                raise UserError("an initial configuration needs a box (Lx, Ly, Lz) > 0.")
+            object.__setattr__(self, "x", x)
+            object.__setattr__(self, "box", tuple(float(b) for b in self.box))
+        if int(self.snapshots) < 0:
+            raise UserError(f"--snapshots must be >= 0 (got {self.snapshots}).")
+        if not self.checkpoint_every > 0:
+            raise UserError(f"--checkpoint-every must be > 0 seconds (got {self.checkpoint_every}).")
+
+    @property
+    def n_particles(self) -> int:
+        return int(self.a.size)
+
+    @property
+    def n_intervals(self) -> int:
+        """Number of sample intervals (samples = n_intervals + 1)."""
+        return round(self.strain / self.sample_interval)
+
+    @property
+    def effective_transient(self) -> float:
+        """Transient used for averages (0 for a strain-0 run)."""
+        return 0.0 if self.strain == 0 else float(self.transient)
+
+    def nominal_strain(self, k: int) -> float:
+        """Strain of sample ``k`` (exactly ``strain`` for the last one)."""
+        return float(self.strain) if k == self.n_intervals else k * float(self.sample_interval)
+
+    def snapshot_indices(self) -> list[int]:
+        """Sample indices of the stored snapshots (evenly spaced, the last at the end)."""
+        k, n = int(self.snapshots), self.n_intervals
+        return sorted({round(n * (j + 1) / k) for j in range(k)}) if k else []
+
+    def param_attrs(self) -> dict:
+        if hasattr(self.params, "as_attrs"):
+            return dict(self.params.as_attrs())
+        return {f"param_{k}": v for k, v in dataclasses.asdict(self.params).items()}
+
+    def attrs(self) -> dict:
+        """Attributes of the run file (parameters, seed, run settings, metadata)."""
+        d = {
+            "seed": int(self.seed), "phi": float(self.phi), "n_particles": self.n_particles,
+            "run_strain": float(self.strain), "transient": self.effective_transient,
+            "sample_interval": float(self.sample_interval),
+            "initial_configuration": "given" if self.x is not None else "random (sim.initial)",
+        }
+        d.update(self.param_attrs())
+        d.update({k: v for k, v in self.metadata.items()})
+        return d
+
+    def fingerprint(self) -> str:
+        """SHA-256 over everything that determines the result (checkpoint compatibility)."""
+        h = hashlib.sha256()
+        h.update(self.a.tobytes())
+        if self.x is not None:
+            h.update(self.x.tobytes())
+            h.update(repr(self.box).encode())
+        items = sorted(self.param_attrs().items())
+        h.update(repr(items).encode())
+        h.update(repr((float(self.phi), float(self.strain), int(self.seed), float(self.transient),
+                       float(self.sample_interval), int(self.snapshots), self.pair_r_max,
+                       float(self.pair_bin))).encode())
+        return h.hexdigest()
+
+
+class _Accumulators:
+    """Time series, per-particle stress sums, pair histogram and snapshots of a run."""
+
+    def __init__(self, spec: RunSpec, box):
+        n_samp, n = spec.n_intervals + 1, spec.n_particles
+        self.series = {name: np.full(n_samp, np.nan) for name in SERIES}
+        self.strain = np.full(n_samp, np.nan)
+        self.k_next = 0
+        self.last_dt = math.nan
+        self.s_hyd = np.zeros((n, 3, 3))
+        self.s_con = np.zeros((n, 3, 3))
+        self.n_avg = 0
+        self.snap_idx = spec.snapshot_indices()
+        self.snap_x = np.full((len(self.snap_idx), n, 3), np.nan)
+        self.snap_strain = np.full(len(self.snap_idx), np.nan)
+        self.pair = PairHistogram.for_radii(spec.a, box, r_max=spec.pair_r_max,
+                                            bin_width=spec.pair_bin)
+
+    def get_state(self) -> dict:
+        return {
+            "series": dict(self.series), "strain": self.strain, "k_next": int(self.k_next),
+            "last_dt": float(self.last_dt), "s_hyd": self.s_hyd, "s_con": self.s_con,
+            "n_avg": int(self.n_avg), "snap_x": self.snap_x, "snap_strain": self.snap_strain,
+            "pair": self.pair.get_state(),
+        }
+
+    def set_state(self, d: dict):
+        for name in SERIES:
+            self.series[name] = np.array(d["series"][name], dtype=np.float64)
+        self.strain = np.array(d["strain"], dtype=np.float64)
+        self.k_next = int(d["k_next"])
+        self.last_dt = float(d["last_dt"])
+        self.s_hyd = np.array(d["s_hyd"], dtype=np.float64)
+        self.s_con = np.array(d["s_con"], dtype=np.float64)
+        self.n_avg = int(d["n_avg"])
+        self.snap_x = np.array(d["snap_x"], dtype=np.float64).reshape(self.snap_x.shape)
+        self.snap_strain = np.array(d["snap_strain"], dtype=np.float64).reshape(self.snap_strain.shape)
+        self.pair.set_state(d["pair"])
+
+
+def _initial_state(spec: RunSpec):
+    """Initial positions and box: the given ones, or a seeded random configuration."""
+    if spec.x is not None:
+        return spec.x.copy(), spec.box
+    from .initial import random_configuration
+
+    x, box = random_configuration(spec.a, spec.phi, spec.seed)
+    return np.ascontiguousarray(x, dtype=np.float64), tuple(float(b) for b in box)
+
+
+def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
+    k = acc.k_next
+    smp = engine.sample()
+    for name in SAMPLE_FIELDS:
+        acc.series[name][k] = float(getattr(smp, name))
+    acc.series["dt"][k] = acc.last_dt
+    acc.series["n_steps"][k] = float(engine.n_steps)
+    acc.strain[k] = float(engine.strain)
+    if not math.isfinite(acc.series["eta_r"][k]):
+        raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
+                              f"{engine.strain:.6g}, step {engine.n_steps}; lower --disp-max or "
+                              f"raise --kn.")
+    if spec.nominal_strain(k) >= spec.effective_transient - 1e-9 * spec.sample_interval:
+        acc.s_hyd += np.asarray(smp.S_hyd, dtype=np.float64)
+        acc.s_con += np.asarray(smp.S_con, dtype=np.float64)
+        acc.n_avg += 1
+        acc.pair.compute(engine.x, engine.a, engine.box, float(getattr(engine, "s_le", 0.0)))
+    if k in acc.snap_idx:
+        j = acc.snap_idx.index(k)
+        acc.snap_x[j] = np.asarray(engine.x, dtype=np.float64)
+        acc.snap_strain[j] = float(engine.strain)
+    acc.k_next = k + 1
+    return smp
+
+
+class _TermFlag:
+    """Turn SIGTERM into a flag checked between steps (main thread only)."""
+
+    def __init__(self):
+        self.set = False
+        self._old = None
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self._old = signal.signal(signal.SIGTERM, self._handler)
+        return self
+
+    def _handler(self, signum, frame):
+        self.set = True
+
+    def __exit__(self, *exc):
+        if self._old is not None:
+            signal.signal(signal.SIGTERM, self._old)
+        return False
+
+
+def _ckpt_payload(spec, engine, acc) -> dict:
+    return {"fingerprint": spec.fingerprint(), "engine": engine.get_state(),
+            "acc": acc.get_state()}
+
+
+def _write_final_config(spec: RunSpec, engine, path):
+    from . import io as sim_io
+
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    sim_io.write_lfdem_config(tmp, np.asarray(engine.x), np.asarray(engine.a), tuple(engine.box),
+                              phi=spec.phi)
+    os.replace(tmp, path)
+
+
+def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool = False,
+                   progress: bool = True, *, engine_cls=None, stream=None) -> Path:
+    """Run ``spec`` and write the run file ``out_path``; see the module docstring.
+
+    checkpoint_path: default ``<out_path>.ckpt``. engine_cls: the engine class (default
+    :class:`polysusp.sim.engine.Engine`; tests pass a stand-in). stream: progress output
+    (default stderr).
+    """
+    out_path = Path(out_path)
+    ckpt = Path(checkpoint_path) if checkpoint_path else out_path.with_name(out_path.name + ".ckpt")
+    stream = stream if stream is not None else sys.stderr
+    if engine_cls is None:
+        from .engine import Engine as engine_cls
+
+    payload = read_checkpoint(ckpt) if resume else None
+    if payload is not None and payload.get("fingerprint") != spec.fingerprint():
+        raise UserError(f"checkpoint {ckpt} belongs to a run with different inputs; delete it or "
+                        f"run without --resume.")
+    if payload is not None:
+        engine = engine_cls.from_state(payload["engine"], spec.params)
+        acc = _Accumulators(spec, tuple(engine.box))
+        acc.set_state(payload["acc"])
+        print(f"simulate: resuming from {ckpt} at strain {engine.strain:.6g} "
+              f"(sample {acc.k_next} of {spec.n_intervals + 1})", file=stream, flush=True)
+    else:
+        if resume:
+            print(f"simulate: no usable checkpoint {ckpt}; starting from the beginning",
+                  file=stream, flush=True)
+        x0, box = _initial_state(spec)
+        engine = engine_cls(x0, spec.a, box, spec.params, strain=0.0)
+        acc = _Accumulators(spec, box)
+
+    n_last = spec.n_intervals
+    tol = 1e-9 * spec.sample_interval
+    bar = Progress(spec.strain, start_strain=float(engine.strain), enabled=progress, stream=stream)
+    eta_now = acc.series["eta_r"][acc.k_next - 1] if acc.k_next > 0 else math.nan
+    last_ckpt = time.monotonic()
+    t_start = time.monotonic()
+    steps_start = int(engine.n_steps)
+    try:
+        with _TermFlag() as term:
+            while acc.k_next <= n_last:
+                target = spec.nominal_strain(acc.k_next)
+                room = target - float(engine.strain)
+                if room <= tol:
+                    eta_now = _take_sample(spec, engine, acc).eta_r
+                else:
+                    try:
+                        dt = float(engine.step(room))
+                    except (FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
+                        raise SimulationError(f"numerical failure at strain {engine.strain:.6g}, "
+                                              f"step {engine.n_steps}: {exc}") from exc
+                    if not (dt > 0 and math.isfinite(dt)):
+                        raise SimulationError(f"time step {dt} at strain {engine.strain:.6g}, "
+                                              f"step {engine.n_steps}: the run cannot advance.")
+                    if dt < room * (1.0 - 1e-12):  # not shortened to hit the sample strain
+                        acc.last_dt = dt
+                    bar.update(float(engine.strain), float(eta_now), int(engine.n_steps))
+                now = time.monotonic()
+                if term.set or now - last_ckpt >= spec.checkpoint_every:
+                    write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
+                    last_ckpt = now
+                    if term.set:
+                        print(f"simulate: SIGTERM at strain {engine.strain:.6g}; checkpoint "
+                              f"written to {ckpt}", file=stream, flush=True)
+                        raise KeyboardInterrupt
+    except SimulationError as exc:
+        keep = f" (last checkpoint kept: {ckpt})" if ckpt.exists() else ""
+        raise SimulationError(f"{exc}{keep}; no run file written.") from exc
+    finally:
+        bar.close()
+
+    wall = time.monotonic() - t_start
+    steps = int(engine.n_steps) - steps_start
+    if wall > 0 and spec.strain > 0:
+        print(f"simulate: {steps} steps in {wall:.1f} s ({steps / wall:.1f} steps/s)",
+              file=stream, flush=True)
+    if spec.write_config:
+        _write_final_config(spec, engine, spec.write_config)
+    ds = _dataset(spec, engine, acc)
+    write_run_file(ds, out_path)
+    if ckpt.exists():
+        ckpt.unlink()
+    return out_path
+
+
+def _dataset(spec: RunSpec, engine, acc: _Accumulators):
+    n_avg = max(acc.n_avg, 1)
+    s_hyd = tensor_components(acc.s_hyd * (SIX_PI / n_avg))
+    s_con = tensor_components(acc.s_con * (SIX_PI / n_avg))
+    if acc.n_avg == 0:
+        s_hyd[:] = np.nan
+        s_con[:] = np.nan
+    box = tuple(float(b) for b in engine.box)
+    attrs = spec.attrs()
+    attrs.update({"box_lx": box[0], "box_ly": box[1], "box_lz": box[2],
+                  "phi_actual": float(np.sum(4.0 / 3.0 * math.pi * spec.a**3) / np.prod(box)),
+                  "n_averaged_samples": int(acc.n_avg), "n_steps_total": int(engine.n_steps)})
+    return build_run_dataset(
+        strain=acc.strain, series=acc.series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
+        n_avg=acc.n_avg, pair=acc.pair.result() if acc.pair.n_frames else None,
+        snapshot_x=acc.snap_x, snapshot_strain=acc.snap_strain, attrs=attrs,
+    )

@@ -1,0 +1,343 @@
+"""Run driver (polysusp.sim.run) against a small deterministic stand-in engine.
+
+The stand-in has the real engine's interface (constructor, step(max_dt), sample(), get_state /
+from_state, strain, x, a, box, n_steps, s_le) and chaotic, state-dependent dynamics with an
+internal memory variable, so any inexact restart or misplaced sample shows in the results.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from polysusp.errors import SimulationError, UserError
+from polysusp.sim.box import le_offset, wrap_positions
+from polysusp.sim.checkpoint import CheckpointWarning, read_checkpoint
+from polysusp.sim.run import RunSpec, default_kn, run_simulation
+
+HERE = Path(__file__).resolve().parent
+
+
+@dataclass(frozen=True)
+class FakeParams:
+    disp_max: float = 2e-3
+    fail_at_strain: float = math.inf  # raise SimulationError once the strain passes this
+
+
+class Crash(BaseException):
+    """Stand-in for an abrupt end of the process."""
+
+
+@dataclass
+class FakeSample:
+    eta_r: float
+    N1: float
+    N2: float
+    Pi: float
+    eta_r_hyd: float
+    eta_r_con: float
+    N1_hyd: float
+    N1_con: float
+    N2_hyd: float
+    N2_con: float
+    Pi_hyd: float
+    Pi_con: float
+    max_overlap: float
+    mean_overlap: float
+    contact_number: float
+    S_hyd: np.ndarray
+    S_con: np.ndarray
+
+
+class FakeEngine:
+    """Deterministic chaotic dynamics with the engine's interface (not physics).
+
+    Class attributes (not parameters, so that they do not enter the run's fingerprint):
+    ``crash_at_step`` raises :class:`Crash` at that step; ``sleep`` seconds per step.
+    """
+
+    crash_at_step = -1
+    sleep = 0.0
+
+    def __init__(self, x, a, box, params, strain=0.0, contacts=None):
+        self.x = np.array(x, dtype=np.float64)
+        self.a = np.array(a, dtype=np.float64)
+        self.box = tuple(float(b) for b in box)
+        self.params = params
+        self.strain = float(strain)
+        self.n_steps = 0
+        self.mem = np.zeros(len(self.a))
+        self.n_samples_taken = 0  # sampling must not change the dynamics
+
+    @property
+    def s_le(self):
+        return le_offset(self.strain, self.box[0], self.box[1])
+
+    def _velocity(self):
+        x, L = self.x, self.box[0]
+        k = 2 * np.pi / L
+        return np.stack([np.sin(k * x[:, 1] + self.mem), np.cos(k * x[:, 2] - 2 * self.mem),
+                         np.sin(k * x[:, 0] + 3 * self.mem)], axis=1) * (1 + self.a[:, None])
+
+    def step(self, max_dt=math.inf):
+        p = self.params
+        if self.sleep:
+            time.sleep(self.sleep)
+        if self.n_steps == self.crash_at_step:
+            raise Crash
+        v = self._velocity()
+        vmax = float(np.sqrt((v**2).sum(axis=1)).max())
+        dt = min(p.disp_max / vmax, p.disp_max, max_dt)
+        self.x[:, 0] += dt * (self.x[:, 1] + v[:, 0])
+        self.x[:, 1:] += dt * v[:, 1:]
+        self.strain += dt
+        wrap_positions(self.x, *self.box, self.s_le)
+        self.mem = np.mod(self.mem + dt * 50 * np.sin(self.x[:, 0] * self.x[:, 2]), 2 * np.pi)
+        self.n_steps += 1
+        if self.strain > p.fail_at_strain:
+            raise SimulationError(f"fake overlap of particles 0 and 1 at strain {self.strain:.4g}")
+        return dt
+
+    def sample(self):
+        self.n_samples_taken += 1
+        v = self._velocity()
+        n = len(self.a)
+        sh = np.einsum("ij,ik->ijk", v, v) * self.a[:, None, None] ** 3
+        sc = 0.5 * np.einsum("ij,ik->ijk", v, np.roll(v, 1, axis=0))
+        sc = sc + np.transpose(sc, (0, 2, 1))
+        vol = np.prod(self.box)
+        six_pi = 6 * np.pi
+
+        def rheo(s):
+            s = six_pi * s.sum(axis=0) / vol
+            return s[0, 1], s[0, 0] - s[1, 1], s[1, 1] - s[2, 2], -np.trace(s) / 3
+
+        eh, n1h, n2h, pih = rheo(sh)
+        ec, n1c, n2c, pic = rheo(sc)
+        return FakeSample(
+            eta_r=1 + eh + ec, N1=n1h + n1c, N2=n2h + n2c, Pi=pih + pic, eta_r_hyd=1 + eh,
+            eta_r_con=ec, N1_hyd=n1h, N1_con=n1c, N2_hyd=n2h, N2_con=n2c, Pi_hyd=pih, Pi_con=pic,
+            max_overlap=float(np.abs(self.mem).max()) * 1e-3, mean_overlap=float(self.mem.mean()) * 1e-3,
+            contact_number=float(np.sum(np.cos(self.mem) > 0)) * 2 / n, S_hyd=sh, S_con=sc)
+
+    def get_state(self):
+        return {"x": self.x.copy(), "a": self.a.copy(), "box": np.array(self.box),
+                "strain": self.strain, "n_steps": self.n_steps, "mem": self.mem.copy()}
+
+    @classmethod
+    def from_state(cls, d, params):
+        eng = cls(d["x"], d["a"], d["box"], params, strain=d["strain"])
+        eng.n_steps = int(d["n_steps"])
+        eng.mem = np.array(d["mem"])
+        return eng
+
+
+def fake_spec(strain=0.3, params=None, **kw):
+    """A 40-particle bidisperse RunSpec with a fixed initial configuration."""
+    rng = np.random.default_rng(3)
+    a = np.where(np.arange(40) < 25, 0.8, 1.4)
+    L = 12.0
+    x = rng.uniform(0, L, size=(40, 3))
+    kw.setdefault("transient", 0.1)
+    kw.setdefault("sample_interval", 0.01)
+    return RunSpec(a=a, phi=0.3, strain=strain, params=params or FakeParams(), x=x,
+                   box=(L, L, L), **kw)
+
+
+def crashing(step):
+    """FakeEngine subclass that raises Crash at ``step``."""
+    return type("CrashingEngine", (FakeEngine,), {"crash_at_step": step})
+
+
+def run(spec, path, engine_cls=FakeEngine, **kw):
+    kw.setdefault("progress", False)
+    return run_simulation(spec, path, engine_cls=engine_cls, **kw)
+
+
+def test_time_series_layout_and_first_sample(tmp_path):
+    spec = fake_spec(snapshots=3)
+    out = run(spec, tmp_path / "r.nc")
+    with xr.open_dataset(out) as ds:
+        assert ds.sizes["time"] == 31
+        np.testing.assert_allclose(ds.strain.values, np.arange(31) * 0.01, rtol=0, atol=1e-12)
+        # sample 0 is the given configuration before any step
+        first = FakeEngine(spec.x, spec.a, spec.box, spec.params).sample()
+        assert ds.eta_r.values[0] == first.eta_r and ds.N2_con.values[0] == first.N2_con
+        assert np.isnan(ds.dt.values[0]) and ds.n_steps.values[0] == 0
+        assert np.all(ds.dt.values[1:] > 0) and np.all(ds.dt.values[1:] <= 2e-3)
+        assert np.all(np.diff(ds.n_steps.values) >= 1)
+        for name in ("eta_r", "N1", "Pi_con", "max_overlap", "contact_number", "stress_hyd",
+                     "pair_hist", "snapshot_x", "radius"):
+            assert "units" in ds[name].attrs and "long_name" in ds[name].attrs, name
+        assert ds.stress_hyd.dims == ("particle", "component")
+        assert list(ds.component.values) == ["xx", "xy", "xz", "yy", "yz", "zz"]
+        np.testing.assert_allclose(ds.snapshot_strain.values, [0.1, 0.2, 0.3], atol=1e-12)
+        assert list(ds.pair.values) == ["ss", "ls", "ll"]
+        for key in ("seed", "transient", "git_commit", "polysusp_version", "param_disp_max",
+                    "run_strain", "sample_interval", "box_lx"):
+            assert key in ds.attrs, key
+        assert ds.attrs["transient"] == 0.1
+    assert not (tmp_path / "r.nc.ckpt").exists()  # removed after success
+
+
+def test_particle_averages_match_time_series(tmp_path):
+    """<eta_r> over post-transient samples = 1 + sum_i <6 pi S_i,xy> / V (both parts)."""
+    spec = fake_spec()
+    with xr.open_dataset(run(spec, tmp_path / "r.nc")) as ds:
+        after = ds.strain.values >= spec.transient - 1e-9
+        assert ds.attrs["n_averaged_samples"] == after.sum() == 21
+        vol = np.prod(spec.box)
+        xy = list(ds.component.values).index("xy")
+        hyd = ds.stress_hyd.values[:, xy].sum() / vol
+        con = ds.stress_con.values[:, xy].sum() / vol
+        np.testing.assert_allclose(ds.eta_r_hyd.values[after].mean(), 1 + hyd, rtol=1e-12)
+        np.testing.assert_allclose(ds.eta_r_con.values[after].mean(), con, rtol=1e-12)
+        assert int(ds.pair_hist.attrs["n_frames"]) == 21
+
+
+def test_strain_zero_gives_single_sample(tmp_path):
+    spec = fake_spec(strain=0.0, transient=2.0)
+    with xr.open_dataset(run(spec, tmp_path / "r.nc")) as ds:
+        assert ds.sizes["time"] == 1 and ds.strain.values[0] == 0.0
+        assert ds.n_steps.values[0] == 0 and ds.attrs["n_averaged_samples"] == 1
+        assert np.isfinite(ds.stress_hyd.values).all()
+
+
+def test_same_inputs_same_bytes(tmp_path):
+    spec = fake_spec(snapshots=2)
+    a = run(spec, tmp_path / "a.nc").read_bytes()
+    b = run(spec, tmp_path / "b.nc").read_bytes()
+    assert a == b
+
+
+def test_resume_after_crash_is_bit_identical(tmp_path):
+    ref = run(fake_spec(), tmp_path / "ref.nc")
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    with pytest.raises(Crash):
+        run(fake_spec(checkpoint_every=1e-9), out, engine_cls=crashing(120))
+    assert not out.exists() and ckpt.exists()
+    state = read_checkpoint(ckpt)
+    assert 0 < state["engine"]["n_steps"] <= 120 and state["acc"]["k_next"] > 1
+    run(fake_spec(), out, resume=True)
+    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
+        assert r.identical(o)
+    assert not ckpt.exists()
+
+
+def test_resume_without_checkpoint_starts_afresh(tmp_path):
+    ref = run(fake_spec(), tmp_path / "ref.nc")
+    out = run(fake_spec(), tmp_path / "r.nc", resume=True)
+    assert ref.read_bytes() == out.read_bytes()
+
+
+def test_corrupt_checkpoint_is_ignored_with_warning(tmp_path):
+    ref = run(fake_spec(), tmp_path / "ref.nc")
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    with pytest.raises(Crash):
+        run(fake_spec(checkpoint_every=1e-9), out, engine_cls=crashing(60))
+    data = ckpt.read_bytes()
+    ckpt.write_bytes(data[: len(data) // 2])  # truncated
+    with pytest.warns(CheckpointWarning, match="truncated"):
+        run(fake_spec(), out, resume=True)
+    assert ref.read_bytes() == out.read_bytes()
+
+
+def test_checkpoint_of_other_run_is_refused(tmp_path):
+    out = tmp_path / "r.nc"
+    with pytest.raises(Crash):
+        run(fake_spec(checkpoint_every=1e-9), out, engine_cls=crashing(30))
+    with pytest.raises(UserError, match="different inputs"):
+        run(fake_spec(seed=5), out, resume=True)
+
+
+def test_simulation_error_leaves_no_result_and_keeps_checkpoint(tmp_path):
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    spec = fake_spec(params=FakeParams(fail_at_strain=0.15), checkpoint_every=1e-9)
+    with pytest.raises(SimulationError, match="particles 0 and 1.*checkpoint kept.*no run file"):
+        run(spec, out)
+    assert not out.exists() and ckpt.exists()
+    assert [p.name for p in tmp_path.iterdir()] == ["r.nc.ckpt"]  # no temporary leftovers
+
+
+def test_progress_lines_when_not_a_tty(tmp_path):
+    import io
+
+    buf = io.StringIO()
+    run(fake_spec(strain=1.0), tmp_path / "r.nc", progress=True, stream=buf)
+    lines = [ln for ln in buf.getvalue().splitlines() if "%" in ln]
+    assert 18 <= len(lines) <= 21
+    assert "strain" in lines[0] and "eta_r" in lines[0] and "steps/s" in lines[0]
+    assert "left" in lines[0] and lines[-1].lstrip("simulate: ").startswith("100.0%")
+
+
+def test_spec_validation():
+    with pytest.raises(UserError, match="transient"):
+        fake_spec(strain=1.0, transient=1.0)
+    with pytest.raises(UserError, match="multiple"):
+        fake_spec(strain=0.305)
+    with pytest.raises(UserError, match="strain"):
+        fake_spec(strain=-1.0)
+    with pytest.raises(UserError, match="positive"):
+        RunSpec(a=np.array([1.0, -1.0]), phi=0.3, strain=1.0, params=FakeParams(), transient=0)
+    with pytest.raises(UserError, match="phi"):
+        RunSpec(a=np.ones(10), phi=0.8, strain=1.0, params=FakeParams(), transient=0)
+    fake_spec(strain=0.0, transient=5.0)  # strain 0: transient irrelevant
+
+
+def test_default_kn_rule():
+    assert default_kn(0.3) == 1e4 and default_kn(0.5) == pytest.approx(1e4)
+    assert default_kn(0.55) == pytest.approx(2.81e4, rel=0.01)
+    assert default_kn(0.60) == pytest.approx(2.67e5, rel=0.01)
+    assert default_kn(0.62) == default_kn(0.7) == 3e5
+    assert all(np.diff([default_kn(p) for p in np.linspace(0.4, 0.65, 30)]) >= 0)
+
+
+SIGKILL_SCRIPT = textwrap.dedent("""
+    import sys
+    sys.path.insert(0, {here!r})
+    from test_run import FakeParams, FakeEngine, fake_spec
+    from polysusp.sim.run import run_simulation
+    FakeEngine.sleep = {sleep}
+    spec = fake_spec(strain=0.4, checkpoint_every=0.05)
+    run_simulation(spec, sys.argv[1], resume=True, progress=False, engine_cls=FakeEngine)
+""")
+
+
+def test_sigkill_and_resume_bit_identical(tmp_path):
+    """A process killed with SIGKILL mid-run and restarted gives the uninterrupted result."""
+    ref = run(fake_spec(strain=0.4), tmp_path / "ref.nc")
+    script = tmp_path / "job.py"
+    script.write_text(SIGKILL_SCRIPT.format(here=str(HERE), sleep=0.001))
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
+    rng = np.random.default_rng()
+    for _attempt in range(2):  # kill twice at random points after the first checkpoint
+        proc = subprocess.Popen([sys.executable, str(script), str(out)], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        t0 = time.monotonic()
+        while not ckpt.exists() and time.monotonic() - t0 < 60 and proc.poll() is None:
+            time.sleep(0.01)
+        time.sleep(rng.uniform(0.05, 0.3))
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        assert not out.exists(), "the run finished before it could be killed"
+    before = read_checkpoint(ckpt)["engine"]["strain"]
+    assert 0 < before < 0.4
+    subprocess.run([sys.executable, str(script), str(out)], env=env, check=True, timeout=120)
+    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
+        for name in r.data_vars:
+            np.testing.assert_array_equal(r[name].values, o[name].values, err_msg=name)
+        for ds in (r, o):  # other engineers may commit between the two processes
+            ds.attrs.pop("git_commit")
+        assert r.identical(o)
