@@ -13,7 +13,7 @@ stresslets ``S_hyd``/``S_con`` in simulation units (6 pi eta0 gammadot a_ref^3).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -119,6 +119,11 @@ class Engine:
         self.xi = np.zeros((M, 3))
         self.xi0 = np.zeros((M, 3))
         self.in_contact = np.zeros(M, dtype=np.uint8)
+
+    def set_stiffness(self, kn: float, kt: float | None = None) -> None:
+        """Change the contact springs (and the kn-dependent normal dashpot) mid-run."""
+        self.params = replace(self.params, kn=float(kn), kt=None if kt is None else float(kt))
+        self.beta_n = self.params.dashpot_normal
 
     # ------------------------------------------------------------------ state
     @property
