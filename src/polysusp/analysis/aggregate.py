@@ -1,0 +1,338 @@
+"""Run files -> the three datasets of docs/design.md (rheology, particle_stress, pair_distribution).
+
+Each run file is located by its path ``.../case~{case}/phi~{phi}/seed~{seed}.nc`` (falling
+back to the ``case``/``phi``/``seed`` attributes). Time averages and errors follow
+:mod:`polysusp.analysis.timeavg` (batch means within runs, blocks pooled over seeds). Every
+(case, phi) pair of the grid is present; combinations without runs are NaN with ``mask`` False.
+Stresses in eta0 gammadot, lengths in mean radii (pair maps in small-particle radii).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from ..errors import UserError
+from . import pairdist
+from .campaign import parse_case
+from .timeavg import ERROR_METHOD, blocks, pooled_stats
+
+OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
+PARTS = ("", "_hyd", "_con")
+_PATH_RE = re.compile(r"case~(?P<case>[^/]+)/phi~(?P<phi>[0-9.]+)/seed~(?P<seed>\d+)\.nc$")
+
+_LONG = {"eta_r": "relative viscosity", "N1": "first normal stress difference",
+         "N2": "second normal stress difference", "Pi": "particle pressure"}
+_PART_LONG = {"": "", "_hyd": " (hydrodynamic part)", "_con": " (contact part)"}
+
+
+def _units(name: str) -> str:
+    return "1" if name == "eta_r" else "eta0 gammadot"
+
+
+def run_key(path: str | Path, ds: xr.Dataset | None = None) -> tuple[str, float, int]:
+    """(case, phi, seed) of a run file from its path, else from its attributes."""
+    m = _PATH_RE.search(Path(path).as_posix())
+    if m:
+        return m["case"], round(float(m["phi"]), 2), int(m["seed"])
+    if ds is not None and {"case", "phi", "seed"} <= set(ds.attrs):
+        return str(ds.attrs["case"]), round(float(ds.attrs["phi"]), 2), int(ds.attrs["seed"])
+    raise UserError(f"cannot tell case, phi and seed of run file {path}; name it "
+                    "case~<case>/phi~<phi>/seed~<seed>.nc")
+
+
+def open_run(path: str | Path) -> xr.Dataset:
+    """Open a run file fully into memory (closing it), with a clear error if unreadable."""
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            return ds.load()
+    except (OSError, ValueError) as exc:
+        raise UserError(f"cannot read run file {path}: {exc}") from None
+
+
+def radius_moments(radii: np.ndarray) -> dict[str, float]:
+    """Number-mean radius, polydispersity std/mean and skewness (NaN if all equal)."""
+    r = np.asarray(radii, float)
+    mean = r.mean()
+    sd = r.std()
+    skew = float(np.mean((r - mean) ** 3) / sd**3) if sd > 1e-12 * mean else float("nan")
+    return {"mean": float(mean), "alpha": float(sd / mean), "skewness": skew}
+
+
+def case_coords(case: str, radii: np.ndarray) -> dict[str, object]:
+    """Coordinates describing a case: family, delta, zeta, alpha, skewness, n_particles.
+
+    delta and zeta come from the name (bidisperse) or from the two radii (equivalent
+    bidisperse); alpha is nominal for the polydisperse families and realised otherwise;
+    skewness is always realised from the radii. NaN where not applicable.
+    """
+    info = parse_case(case)
+    fam = info["family"]
+    mom = radius_moments(radii)
+    out = {"family": fam, "delta": np.nan, "zeta": np.nan, "alpha": mom["alpha"],
+           "skewness": mom["skewness"], "n_particles": float(len(radii))}
+    if fam == "mono":
+        out.update(delta=1.0, alpha=0.0)
+    elif fam == "bidisperse":
+        out.update(delta=info["delta"], zeta=info["zeta"])
+    else:
+        out["alpha"] = info["alpha"]
+        if fam.startswith("eqbi_"):
+            r = np.asarray(radii, float)
+            a_s, a_l = r.min(), r.max()
+            large = r > 0.5 * (a_s + a_l)
+            out["delta"] = float(a_l / a_s)
+            out["zeta"] = float(np.sum(r[large] ** 3) / np.sum(r**3))
+    return out
+
+
+def _provenance(paths: list[str], runs: list[xr.Dataset]) -> str:
+    items = []
+    for p, ds in zip(paths, runs):
+        items.append({"file": str(p), "version": str(ds.attrs.get("polysusp_version", "?")),
+                      "git_commit": str(ds.attrs.get("git_commit", "?"))})
+    return json.dumps(items)
+
+
+def _var(data, dims, name, units, long_name):
+    return xr.Variable(dims, data, {"units": units, "long_name": long_name})
+
+
+def build_rheology(
+    run_files: list[str],
+    tier: str = "unknown",
+    block_strain: float = 1.0,
+    min_blocks: int = 4,
+    transient: float | None = None,
+    cases: list[str] | None = None,
+    phis: list[float] | None = None,
+) -> xr.Dataset:
+    """rheology dataset (case x phi, raw values per seed) from run files.
+
+    ``transient`` overrides each run's ``transient`` attribute. ``cases``/``phis`` fix the
+    grid (default: what the run files contain); grid points without runs are masked.
+    """
+    if not run_files:
+        raise UserError("no run files given to aggregate")
+    runs = [open_run(p) for p in run_files]
+    keys = [run_key(p, ds) for p, ds in zip(run_files, runs)]
+    case_list = sorted(set(cases or []) | {k[0] for k in keys})
+    phi_list = sorted({round(float(p), 2) for p in (phis or [])} | {k[1] for k in keys})
+    seed_list = sorted({k[2] for k in keys})
+    nc, npf, ns = len(case_list), len(phi_list), len(seed_list)
+    ci = {c: i for i, c in enumerate(case_list)}
+    pi = {p: i for i, p in enumerate(phi_list)}
+    si = {s: i for i, s in enumerate(seed_list)}
+
+    names = [o + p for o in OBSERVABLES for p in PARTS] + ["contact_number", "max_overlap"]
+    blocks_of: dict[tuple[str, int, int], list] = {}
+    seed_vals = {n: np.full((nc, npf, ns), np.nan) for n in names}
+    seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
+    coords: dict[str, dict] = {}
+    for (case, phi, seed), ds in zip(keys, runs):
+        t = float(ds.attrs.get("transient", 0.0)) if transient is None else float(transient)
+        strain = ds["strain"].values
+        i, j, k = ci[case], pi[phi], si[seed]
+        for n in names:
+            if n not in ds:
+                raise UserError(f"run file for {case} phi={phi:.2f} seed={seed} lacks {n}")
+            m, s = blocks(ds[n].values, strain, t, block_strain, min_blocks)
+            blocks_of.setdefault((n, i, j), []).append((m, s))
+            st = pooled_stats([m], [s])
+            seed_vals[n][i, j, k] = st.mean
+            if n in seed_errs:
+                seed_errs[n][i, j, k] = st.err
+        if case not in coords:
+            coords[case] = case_coords(case, ds["radius"].values)
+
+    mean = {n: np.full((nc, npf), np.nan) for n in names}
+    err = {n: np.full((nc, npf), np.nan) for n in names}
+    nblk = np.zeros((nc, npf), int)
+    for (n, i, j), lst in blocks_of.items():
+        st = pooled_stats([a for a, _ in lst], [b for _, b in lst])
+        mean[n][i, j], err[n][i, j] = st.mean, st.err
+        if n == "eta_r":
+            nblk[i, j] = st.n_blocks
+    mask = np.zeros((nc, npf), bool)
+    for case, phi, _ in keys:
+        mask[ci[case], pi[phi]] = True
+
+    data = {}
+    for o in OBSERVABLES:
+        for p in PARTS:
+            n = o + p
+            ln = _LONG[o] + _PART_LONG[p]
+            data[n] = _var(mean[n], ("case", "phi"), n, _units(o), ln)
+            data[n + "_err"] = _var(err[n], ("case", "phi"), n, _units(o),
+                                    f"standard error of {ln}")
+        data[o + "_seed"] = _var(seed_vals[o], ("case", "phi", "seed"), o, _units(o),
+                                 f"{_LONG[o]}, per seed")
+        data[o + "_seed_err"] = _var(seed_errs[o], ("case", "phi", "seed"), o, _units(o),
+                                     f"standard error of {_LONG[o]}, per seed")
+    data["contact_number"] = _var(mean["contact_number"], ("case", "phi"), "", "1",
+                                  "mean contact number (2 contacts / N)")
+    data["max_overlap"] = _var(mean["max_overlap"], ("case", "phi"), "", "1",
+                               "time-averaged largest overlap / mean radius")
+    data["n_blocks"] = _var(nblk, ("case", "phi"), "", "1", "number of pooled blocks")
+    data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
+    cc = {}
+    fill = {"family": "", "delta": np.nan, "zeta": np.nan, "alpha": np.nan,
+            "skewness": np.nan, "n_particles": np.nan}
+    units = {"family": "", "delta": "1", "zeta": "1", "alpha": "1", "skewness": "1",
+             "n_particles": "1"}
+    longs = {"family": "case family", "delta": "size ratio a_l/a_s",
+             "zeta": "large-particle volume fraction phi_l/phi",
+             "alpha": "polydispersity std(a)/<a>", "skewness": "skewness of radii",
+             "n_particles": "number of particles"}
+    for key in fill:
+        vals = []
+        for c in case_list:
+            if c in coords:
+                vals.append(coords[c][key])
+            elif key == "family":
+                vals.append(parse_case(c)["family"])
+            else:
+                info = parse_case(c)
+                vals.append(info.get(key, np.nan) if key in ("delta", "zeta", "alpha")
+                            else np.nan)
+        arr = np.array(vals, dtype=object if key == "family" else float)
+        if key == "family":
+            arr = arr.astype(str)
+        cc[key] = ("case", arr, {"units": units[key], "long_name": longs[key]})
+    ds = xr.Dataset(
+        data,
+        coords={"case": case_list, "phi": ("phi", np.array(phi_list),
+                {"units": "1", "long_name": "solid volume fraction"}),
+                "seed": ("seed", np.array(seed_list), {"units": "1", "long_name": "seed"}),
+                **cc},
+        attrs={"tier": tier, "error_method": ERROR_METHOD, "block_strain": block_strain,
+               "min_blocks": min_blocks, "provenance": _provenance(run_files, runs)},
+    )
+    return ds
+
+
+def _group_by_case(run_files: list[str]) -> dict[str, list[tuple[str, xr.Dataset, float]]]:
+    out: dict[str, list] = {}
+    for p in run_files:
+        ds = open_run(p)
+        case, phi, _ = run_key(p, ds)
+        out.setdefault(case, []).append((p, ds, phi))
+    return out
+
+
+def build_particle_stress(run_files: list[str], tier: str = "unknown") -> xr.Dataset:
+    """Per-particle time-averaged xy stresslets vs radius (seeds concatenated, NaN-padded).
+
+    ``eta_hyd`` is the particle's contribution to eta_r, 6 pi S^H_xy / V with V the box
+    volume sum(4/3 pi a^3)/phi; ``eta_con`` likewise for contacts.
+    """
+    if not run_files:
+        raise UserError("no run files given for the particle-stress dataset")
+    by_case = _group_by_case(run_files)
+    phis = {round(phi, 2) for lst in by_case.values() for _, _, phi in lst}
+    if len(phis) != 1:
+        raise UserError(f"particle-stress runs must share one phi, got {sorted(phis)}")
+    phi = phis.pop()
+    cases = sorted(by_case)
+    cols: dict[str, list[np.ndarray]] = {k: [] for k in
+                                         ("radius", "stress_hyd_xy", "stress_con_xy",
+                                          "eta_hyd", "eta_con", "seed")}
+    for c in cases:
+        parts = {k: [] for k in cols}
+        for p, ds, _ in by_case[c]:
+            comp = [str(x) for x in ds["component"].values] if "component" in ds.coords else None
+            ixy = comp.index("xy") if comp else 1
+            a = ds["radius"].values
+            vol = np.sum(4.0 / 3.0 * np.pi * a**3) / phi
+            sh = ds["stress_hyd"].values[:, ixy]
+            sc = ds["stress_con"].values[:, ixy]
+            parts["radius"].append(a)
+            parts["stress_hyd_xy"].append(sh)
+            parts["stress_con_xy"].append(sc)
+            parts["eta_hyd"].append(sh / vol)
+            parts["eta_con"].append(sc / vol)
+            parts["seed"].append(np.full(a.size, float(run_key(p, ds)[2])))
+        for k, lst in cols.items():
+            lst.append(np.concatenate(parts[k]))
+    npart = max(x.size for x in cols["radius"])
+    meta = {"radius": ("mean radius", "particle radius"),
+            "stress_hyd_xy": ("eta0 gammadot a^3", "time-averaged 6 pi S^H_xy of the particle"),
+            "stress_con_xy": ("eta0 gammadot a^3", "time-averaged 6 pi S^C_xy of the particle"),
+            "eta_hyd": ("1", "particle contribution to eta_r, 6 pi S^H_xy / V"),
+            "eta_con": ("1", "particle contribution to eta_r, 6 pi S^C_xy / V"),
+            "seed": ("1", "seed of the run the particle belongs to")}
+    data = {}
+    for k, lst in cols.items():
+        arr = np.full((len(cases), npart), np.nan)
+        for i, x in enumerate(lst):
+            arr[i, : x.size] = x
+        data[k] = xr.Variable(("case", "particle"), arr,
+                              {"units": meta[k][0], "long_name": meta[k][1]})
+    fams = [parse_case(c)["family"] for c in cases]
+    return xr.Dataset(
+        data,
+        coords={"case": cases, "particle": np.arange(npart),
+                "family": ("case", np.array(fams, str), {"units": "", "long_name": "family"})},
+        attrs={"phi": phi, "tier": tier, "provenance": _provenance(
+            [p for c in cases for p, _, _ in by_case[c]],
+            [ds for c in cases for _, ds, _ in by_case[c]]),
+            "method": "per-particle stresslets time-averaged after the transient by the "
+                      "simulator; seeds concatenated along particle"},
+    )
+
+
+def build_pair_distribution(run_files: list[str], tier: str = "unknown") -> xr.Dataset:
+    """g_ij(x, y) per case (histograms summed over seeds), x/y in small-particle radii.
+
+    Cases whose cells differ (the histogram range depends on the box) are linearly
+    interpolated onto the widest case's grid; points outside a case's range are NaN, and
+    pair types a case lacks (``ls``, ``ll`` of a monodisperse run) are NaN.
+    """
+    if not run_files:
+        raise UserError("no run files given for the pair-distribution dataset")
+    by_case = _group_by_case(run_files)
+    cases = sorted(by_case)
+    maps = [pairdist.pair_g([ds for _, ds, _ in by_case[c]]) for c in cases]
+    pairs = ["ss", "ls", "ll"]
+    pairs += sorted({str(p) for m in maps for p in m.pair.values} - set(pairs))
+    ref = max(maps, key=lambda m: (float(m.x.max() - m.x.min()), m.x.size))
+    aligned = []
+    for g in maps:
+        same = g.x.size == ref.x.size and np.allclose(g.x, ref.x) and np.allclose(g.y, ref.y)
+        g = g.assign_coords(x=ref.x, y=ref.y) if same else g.interp(x=ref.x, y=ref.y)
+        aligned.append(g.reindex(pair=pairs))
+    g = xr.concat(aligned, dim=xr.DataArray(cases, dims="case", name="case"))
+    g.attrs = ref.attrs
+    zetas = []
+    phis = []
+    for c in cases:
+        info = parse_case(c)
+        zetas.append(info["zeta"])
+        phis.append(by_case[c][0][2])
+    ds = xr.Dataset(
+        {"g": g},
+        coords={"zeta": ("case", np.array(zetas, float), {"units": "1",
+                         "long_name": "large-particle volume fraction"}),
+                "phi_case": ("case", np.array(phis, float), {"units": "1",
+                             "long_name": "solid volume fraction"})},
+        attrs={"tier": tier, "provenance": _provenance(
+            [p for c in cases for p, _, _ in by_case[c]],
+            [ds for c in cases for _, ds, _ in by_case[c]]),
+            "method": "g = sum over seeds of pair_hist / sum of pair_norm (ideal-gas count "
+                      "per cell); cells in small-particle radii; slab |z| < a_s"},
+    )
+    ds["x"].attrs = {"units": "small-particle radius", "long_name": "flow separation x/a_s"}
+    ds["y"].attrs = {"units": "small-particle radius", "long_name": "gradient separation y/a_s"}
+    ds["pair"].attrs = {"long_name": "species pair (ss small-small, ls large-small, ll large-large)"}
+    return ds
+
+
+def write_dataset(ds: xr.Dataset, path: str | Path) -> None:
+    """Write a dataset to netCDF (netcdf4 engine), creating the directory."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ds.to_netcdf(path, engine="netcdf4")

@@ -1,0 +1,294 @@
+"""The simulation campaign: config -> job grid (pure functions, no I/O).
+
+A config (the dict of ``config/*.yaml``) has a ``simulation`` section (defaults for every run:
+``n_particles``, ``strain``, ``transient``, ``seeds``, ``sample_interval``, cost model) and a
+``campaign`` section whose ``groups`` each name the cases one figure needs and the volume
+fractions ``phi`` at which to run them::
+
+    campaign:
+      groups:
+        eta_vs_zeta: {bidisperse: {delta: [2, 3, 4], zeta: [0, 0.5, 1]}, phi: [0.6]}
+        poly:        {normal: {alpha: [0.1, 0.2]}, equivalent: true, phi: [0.56, 0.6]}
+        finite_size: {normal: {alpha: [0.2]}, phi: [0.6], n_particles: 2000}
+
+A group may override ``n_particles``, ``strain``, ``transient`` and ``seeds``. The union of all
+groups, deduplicated, is the job list; each job is one run file
+``results/runs/case~{case}/phi~{phi:.2f}/seed~{seed}.nc``. Case names follow docs/design.md:
+``mono``, ``bi_d{delta:g}_z{zeta:.2f}`` (zeta 0 or 1 and delta 1 are ``mono``, simulated once),
+``normal_a{alpha:.2f}``, ``lognormal_a{alpha:.2f}``, ``eqbi_<family>_a{alpha:.2f}``, and a
+``_N{n}`` suffix when a group's particle number differs from ``simulation.n_particles``.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import asdict, dataclass
+
+from ..errors import UserError
+
+FAMILIES = ("mono", "bidisperse", "normal", "lognormal", "eqbi_normal", "eqbi_lognormal")
+POLY_FAMILIES = ("normal", "lognormal")
+
+_CASE_RE = re.compile(
+    r"^(?:(?P<mono>mono)"
+    r"|bi_d(?P<delta>\d+(?:\.\d+)?)_z(?P<zeta>\d\.\d\d)"
+    r"|(?P<eq>eqbi_)?(?P<fam>normal|lognormal)_a(?P<alpha>\d\.\d\d))"
+    r"(?:_N(?P<n>\d+))?$"
+)
+
+#: defaults of the ``simulation`` section (also written into the schema).
+SIMULATION_DEFAULTS = {
+    "n_particles": 1000,
+    "strain": 30.0,
+    "transient": 2.0,
+    "seeds": [1, 2],
+    "sample_interval": 0.01,
+    "block_strain": 1.0,
+    "threads": 1,
+    "cost": {
+        "overhead_s": 20.0,
+        "seconds_per_particle_step": 4.0e-6,
+        "steps_per_strain": 3000.0,
+        "safety": 3.0,
+        "mem_base_mb": 600.0,
+        "mem_per_particle_mb": 0.3,
+    },
+}
+
+
+@dataclass(frozen=True)
+class Job:
+    """One simulation: a run file. ``strain``/``transient`` in strain units."""
+
+    case: str
+    phi: float
+    seed: int
+    n_particles: int
+    strain: float
+    transient: float
+    group: str
+
+    @property
+    def phi_str(self) -> str:
+        return format_phi(self.phi)
+
+    @property
+    def path(self) -> str:
+        return run_path(self.case, self.phi, self.seed)
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def format_phi(phi: float) -> str:
+    """Volume fraction as printed in paths (``.2f``); UserError if more digits are given."""
+    s = f"{float(phi):.2f}"
+    if abs(float(s) - float(phi)) > 1e-9:
+        raise UserError(f"volume fraction {phi} has more than two decimals; use e.g. {s}")
+    if not 0.0 < float(phi) < 0.74:
+        raise UserError(f"volume fraction {phi} is outside (0, 0.74); pick a flowable phi")
+    return s
+
+
+def run_path(case: str, phi: float | str, seed: int, root: str = "results/runs") -> str:
+    """Path of a run file, ``{root}/case~{case}/phi~{phi}/seed~{seed}.nc``."""
+    phi_s = phi if isinstance(phi, str) else format_phi(phi)
+    return f"{root}/case~{case}/phi~{phi_s}/seed~{int(seed)}.nc"
+
+
+def case_name(
+    family: str,
+    *,
+    delta: float | None = None,
+    zeta: float | None = None,
+    alpha: float | None = None,
+    n_particles: int | None = None,
+    default_n: int | None = None,
+) -> str:
+    """Canonical case name; bidisperse with zeta in {0, 1} or delta == 1 becomes ``mono``."""
+    if family == "mono":
+        base = "mono"
+    elif family == "bidisperse":
+        if delta is None or zeta is None:
+            raise UserError("a bidisperse case needs both delta and zeta")
+        if not (0.0 <= zeta <= 1.0) or delta < 1.0:
+            raise UserError(f"bidisperse case needs delta >= 1 and 0 <= zeta <= 1, got {delta}, {zeta}")
+        zs = f"{zeta:.2f}"
+        if abs(float(zs) - zeta) > 1e-9:
+            raise UserError(f"zeta {zeta} has more than two decimals")
+        if zs in ("0.00", "1.00") or delta == 1.0:
+            base = "mono"
+        else:
+            base = f"bi_d{delta:g}_z{zs}"
+    elif family in POLY_FAMILIES or family in ("eqbi_normal", "eqbi_lognormal"):
+        if alpha is None or not 0.0 < alpha < 1.0:
+            raise UserError(f"case family {family} needs a polydispersity 0 < alpha < 1, got {alpha}")
+        base = f"{family}_a{alpha:.2f}"
+    else:
+        raise UserError(f"unknown case family {family!r}; use one of {', '.join(FAMILIES)}")
+    if n_particles is not None and default_n is not None and int(n_particles) != int(default_n):
+        base += f"_N{int(n_particles)}"
+    return base
+
+
+def parse_case(case: str) -> dict:
+    """Case name -> dict(family, delta, zeta, alpha, n_suffix, base); NaN where not applicable."""
+    m = _CASE_RE.match(case)
+    if not m:
+        raise UserError(
+            f"case name {case!r} is not one of mono, bi_d<delta>_z<zeta>, normal_a<alpha>, "
+            "lognormal_a<alpha>, eqbi_<family>_a<alpha> (optionally with _N<n>)"
+        )
+    out = {"family": None, "delta": math.nan, "zeta": math.nan, "alpha": math.nan,
+           "n_suffix": int(m["n"]) if m["n"] else None, "base": case.split("_N")[0]}
+    if m["mono"]:
+        out.update(family="mono", delta=1.0, alpha=0.0)
+    elif m["delta"]:
+        out.update(family="bidisperse", delta=float(m["delta"]), zeta=float(m["zeta"]))
+    else:
+        fam = ("eqbi_" if m["eq"] else "") + m["fam"]
+        out.update(family=fam, alpha=float(m["alpha"]))
+    return out
+
+
+def simulation_settings(config: dict) -> dict:
+    """The ``simulation`` section with defaults filled in (cost dict merged key by key)."""
+    sim = dict(SIMULATION_DEFAULTS)
+    user = dict(config.get("simulation") or {})
+    cost = dict(SIMULATION_DEFAULTS["cost"])
+    cost.update(user.pop("cost", None) or {})
+    sim.update(user)
+    sim["cost"] = cost
+    if sim["transient"] >= sim["strain"]:
+        raise UserError(
+            f"simulation.transient ({sim['transient']}) must be shorter than simulation.strain "
+            f"({sim['strain']})"
+        )
+    return sim
+
+
+def _group_cases(name: str, group: dict, n: int, default_n: int) -> list[str]:
+    cases: list[str] = []
+    if group.get("mono"):
+        cases.append(case_name("mono", n_particles=n, default_n=default_n))
+    bi = group.get("bidisperse")
+    if bi:
+        for d in bi.get("delta", []):
+            for z in bi.get("zeta", []):
+                cases.append(case_name("bidisperse", delta=float(d), zeta=float(z),
+                                       n_particles=n, default_n=default_n))
+    for fam in POLY_FAMILIES:
+        spec = group.get(fam)
+        if not spec:
+            continue
+        for a in spec.get("alpha", []):
+            if group.get("poly", True):
+                cases.append(case_name(fam, alpha=float(a), n_particles=n, default_n=default_n))
+            if group.get("equivalent", False):
+                cases.append(case_name("eqbi_" + fam, alpha=float(a), n_particles=n,
+                                       default_n=default_n))
+    if not cases:
+        raise UserError(f"campaign group {name!r} names no case; add mono, bidisperse, normal "
+                        "or lognormal")
+    return list(dict.fromkeys(cases))
+
+
+def expand_campaign(config: dict) -> list[Job]:
+    """All jobs of the campaign, deduplicated, sorted by (case, phi, seed).
+
+    The same (case, phi, seed) requested by two groups with different strain or transient is
+    a config mistake (UserError); with identical settings it is simulated once.
+    """
+    sim = simulation_settings(config)
+    groups = (config.get("campaign") or {}).get("groups") or {}
+    if not groups:
+        raise UserError("config has no campaign.groups; name at least one group of cases")
+    default_n = int(sim["n_particles"])
+    jobs: dict[tuple, Job] = {}
+    for gname, group in groups.items():
+        n = int(group.get("n_particles", default_n))
+        strain = float(group.get("strain", sim["strain"]))
+        transient = float(group.get("transient", sim["transient"]))
+        seeds = group.get("seeds", sim["seeds"])
+        if transient >= strain:
+            raise UserError(f"campaign group {gname!r}: transient {transient} >= strain {strain}")
+        phis = group.get("phi") or []
+        if not phis:
+            raise UserError(f"campaign group {gname!r} has no phi values")
+        for case in _group_cases(gname, group, n, default_n):
+            for phi in phis:
+                format_phi(phi)
+                for seed in seeds:
+                    job = Job(case, round(float(phi), 2), int(seed), n, strain, transient, gname)
+                    key = (case, job.phi_str, int(seed))
+                    old = jobs.get(key)
+                    if old is None:
+                        jobs[key] = job
+                    elif (old.strain, old.transient, old.n_particles) != (strain, transient, n):
+                        raise UserError(
+                            f"run {case} phi={job.phi_str} seed={seed} is requested by groups "
+                            f"{old.group!r} and {gname!r} with different strain/transient; "
+                            "make them agree"
+                        )
+    return [jobs[k] for k in sorted(jobs)]
+
+
+def job_index(jobs: list[Job]) -> dict[tuple[str, str, int], Job]:
+    """Lookup table keyed by the wildcards (case, phi string, seed)."""
+    return {(j.case, j.phi_str, j.seed): j for j in jobs}
+
+
+def cases_of(jobs: list[Job], families: tuple[str, ...] | None = None) -> list[str]:
+    """Sorted distinct case names, optionally only those of the given families."""
+    out = {j.case for j in jobs if families is None or parse_case(j.case)["family"] in families}
+    return sorted(out)
+
+
+def psd_cases(jobs: list[Job]) -> dict[str, int]:
+    """Cases whose radii come from ``results/psd/<case>.nc``: {case: n_particles}.
+
+    These are the polydisperse samples and their equivalent bidisperse systems.
+    """
+    fams = POLY_FAMILIES + ("eqbi_normal", "eqbi_lognormal")
+    return {j.case: j.n_particles for j in jobs if parse_case(j.case)["family"] in fams}
+
+
+def estimate_resources(n_particles: int, strain: float, cost: dict, threads: int = 1) -> dict:
+    """Scheduler requests for one run: ``runtime`` [minutes] and ``mem_mb`` [MB].
+
+    runtime = safety * (overhead_s + N * strain * steps_per_strain * seconds_per_particle_step)
+    / threads**0.5 (threads help sublinearly), rounded up to whole minutes, at least 2.
+    The cost constants come from ``simulation.cost`` (measured with the simulator).
+    """
+    secs = cost["overhead_s"] + (
+        n_particles * strain * cost["steps_per_strain"] * cost["seconds_per_particle_step"]
+    )
+    runtime = max(2, math.ceil(cost["safety"] * secs / max(1, threads) ** 0.5 / 60.0))
+    mem = math.ceil(cost["mem_base_mb"] + cost["mem_per_particle_mb"] * n_particles)
+    return {"runtime": int(runtime), "mem_mb": int(mem)}
+
+
+def dataset_runs(jobs: list[Job], dataset: str, config: dict) -> list[Job]:
+    """Runs that feed a dataset: ``rheology`` (all), ``particle_stress``, ``pair_distribution``.
+
+    ``campaign.particle_stress`` = {phi}: polydisperse cases and their equivalents at that phi.
+    ``campaign.pair_distribution`` = {delta, phi}: bidisperse cases of that delta at that phi.
+    """
+    camp = config.get("campaign") or {}
+    if dataset == "rheology":
+        return list(jobs)
+    if dataset == "particle_stress":
+        phi = format_phi((camp.get("particle_stress") or {}).get("phi", 0.6))
+        fams = POLY_FAMILIES + ("eqbi_normal", "eqbi_lognormal")
+        return [j for j in jobs if j.phi_str == phi and parse_case(j.case)["family"] in fams]
+    if dataset == "pair_distribution":
+        pd = camp.get("pair_distribution") or {}
+        phi = format_phi(pd.get("phi", 0.6))
+        delta = float(pd.get("delta", 2))
+        return [
+            j for j in jobs
+            if j.phi_str == phi and parse_case(j.case)["family"] == "bidisperse"
+            and parse_case(j.case)["delta"] == delta
+        ]
+    raise UserError(f"unknown dataset {dataset!r}; use rheology, particle_stress or pair_distribution")

@@ -1,0 +1,121 @@
+"""Aggregation of synthetic run files: values vs known truth, shapes, masks, attributes."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from polysusp.analysis import aggregate as ag
+from polysusp.analysis.synthetic import synthetic_radii, synthetic_truth, write_synthetic_run
+from polysusp.errors import UserError
+
+
+@pytest.fixture(scope="module")
+def rheo(synthetic_campaign):
+    files = [p for p, _ in synthetic_campaign.values()]
+    return ag.build_rheology(files, tier="test", phis=[0.40, 0.50, 0.54, 0.56, 0.60])
+
+
+def test_shapes_mask_and_nan_for_missing(rheo, synthetic_campaign):
+    assert rheo.sizes["seed"] == 2 and rheo.sizes["phi"] == 5
+    assert rheo["eta_r"].dims == ("case", "phi")
+    assert rheo["eta_r_seed"].dims == ("case", "phi", "seed")
+    # 0.54 was requested but never simulated: masked and NaN everywhere
+    assert not rheo["mask"].sel(phi=0.54).any()
+    assert np.isnan(rheo["eta_r"].sel(phi=0.54)).all()
+    # bi_d2_z0.35 only at 0.6
+    m = rheo["mask"].sel(case="bi_d2_z0.35").values
+    assert m.tolist() == [False, False, False, False, True]
+    assert int(rheo["mask"].sum()) == len({(c, p) for c, p, _ in synthetic_campaign})
+
+
+def test_values_within_errors_of_truth(rheo, synthetic_campaign):
+    z = []
+    for (case, phi, seed), (_, truth) in synthetic_campaign.items():
+        if seed != 1:
+            continue
+        for name in ("eta_r", "N2", "Pi", "eta_r_hyd"):
+            v = float(rheo[name].sel(case=case, phi=phi))
+            e = float(rheo[name + "_err"].sel(case=case, phi=phi))
+            z.append((v - truth[name]) / e)
+    z = np.abs(np.array(z))
+    assert np.mean(z < 2) > 0.85  # errors are honest (not too small) ...
+    assert np.median(z) > 0.2  # ... and not absurdly large
+    assert float(rheo["contact_number"].sel(case="mono", phi=0.6)) == pytest.approx(
+        synthetic_truth("mono", 0.6)["contact_number"], rel=1e-3)
+
+
+def test_case_coordinates(rheo):
+    c = rheo.sel(case="bi_d4_z0.65")
+    assert c["family"].item() == "bidisperse" and float(c["delta"]) == 4.0
+    assert float(c["zeta"]) == 0.65
+    eq = rheo.sel(case="eqbi_normal_a0.20")
+    assert eq["family"].item() == "eqbi_normal"
+    assert float(eq["alpha"]) == 0.2
+    assert float(eq["delta"]) > 1.2 and 0.5 < float(eq["zeta"]) < 0.9
+    assert float(rheo["n_particles"].sel(case="mono")) == 24
+    assert rheo["family"].sel(case="lognormal_a0.30").item() == "lognormal"
+
+
+def test_every_variable_has_units_and_long_name(rheo):
+    for name, var in rheo.variables.items():
+        if name in ("case",):
+            continue
+        assert "units" in var.attrs and "long_name" in var.attrs, name
+    for key in ("tier", "error_method", "provenance"):
+        assert key in rheo.attrs
+    assert "batch means" in rheo.attrs["error_method"]
+
+
+def test_roundtrip_netcdf(rheo, tmp_path):
+    ag.write_dataset(rheo, tmp_path / "r.nc")
+    back = xr.open_dataset(tmp_path / "r.nc")
+    assert back["mask"].dtype == bool
+    xr.testing.assert_allclose(back["eta_r"], rheo["eta_r"])
+
+
+def test_particle_stress(synthetic_campaign):
+    files = [p for (c, phi, s), (p, _) in synthetic_campaign.items()
+             if phi == 0.6 and "normal" in c]
+    ps = ag.build_particle_stress(files, tier="test")
+    assert ps.attrs["phi"] == 0.6
+    assert ps["radius"].dims == ("case", "particle") and ps.sizes["particle"] == 48
+    a = ps["radius"].sel(case="normal_a0.20").values
+    eta = synthetic_truth("normal_a0.20", 0.6)["eta_r"]
+    np.testing.assert_allclose(ps["stress_hyd_xy"].sel(case="normal_a0.20"), 2 * a**3 * eta)
+    # eta_hyd sums (over one seed) to 6 pi sum S_xy / V
+    r = synthetic_radii("normal_a0.20", 24)
+    vol = np.sum(4 / 3 * np.pi * r**3) / 0.6
+    assert np.nansum(ps["eta_hyd"].sel(case="normal_a0.20").values[:24]) == pytest.approx(
+        np.sum(2 * r**3 * eta) / vol)
+    with pytest.raises(UserError, match="one phi"):
+        ag.build_particle_stress([p for (c, phi, s), (p, _) in synthetic_campaign.items()
+                                  if c == "mono"])
+
+
+def test_pair_distribution_of_ideal_hard_cores(synthetic_campaign):
+    files = [p for (c, phi, s), (p, _) in synthetic_campaign.items()
+             if phi == 0.6 and c.startswith("bi_d2")]
+    pd = ag.build_pair_distribution(files, tier="test")
+    assert pd["g"].dims == ("case", "pair", "x", "y")
+    assert list(pd["pair"].values) == ["ss", "ls", "ll"]
+    assert pd["zeta"].sel(case="bi_d2_z0.50") == 0.5
+    X, Y = np.meshgrid(pd.x, pd.y, indexing="ij")
+    r = np.hypot(X, Y)
+    g = pd["g"].sel(case="bi_d2_z0.50")
+    # contact distances in small radii: ss 2, ls 1 + delta = 3, ll 2 delta = 4
+    for pair, contact in (("ss", 2.0), ("ls", 3.0), ("ll", 4.0)):
+        gp = g.sel(pair=pair).values
+        assert np.all(gp[r < contact - 0.2] == 0)
+        assert np.mean(gp[r > contact + 0.5]) == pytest.approx(1.0, abs=0.03)
+    assert pd["x"].attrs["units"] == "small-particle radius"
+
+
+def test_missing_variable_is_a_user_error(tmp_path):
+    p = tmp_path / "case~mono/phi~0.50/seed~1.nc"
+    write_synthetic_run(p, "mono", 0.5, 1, n_particles=10, strain=2.0)
+    ds = xr.open_dataset(p).load().drop_vars("Pi")
+    q = tmp_path / "x/case~mono/phi~0.50/seed~1.nc"
+    q.parent.mkdir(parents=True)
+    ds.to_netcdf(q)
+    with pytest.raises(UserError, match="lacks Pi"):
+        ag.build_rheology([str(q)])

@@ -1,0 +1,83 @@
+"""Config -> job grid: names, dedup, overrides, resources, dataset selections, errors."""
+
+import pytest
+
+from polysusp.analysis import campaign as cp
+from polysusp.errors import UserError
+
+CFG = {
+    "simulation": {"n_particles": 100, "strain": 3.0, "transient": 0.5, "seeds": [1, 2]},
+    "campaign": {"groups": {
+        "eta_vs_zeta": {"bidisperse": {"delta": [2, 4], "zeta": [0, 0.5, 0.65, 1]}, "phi": [0.6]},
+        "collapse": {"mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
+                     "phi": [0.5, 0.6]},
+        "poly": {"normal": {"alpha": [0.2]}, "lognormal": {"alpha": [0.3]}, "equivalent": True,
+                 "phi": [0.6]},
+        "finite_size": {"normal": {"alpha": [0.2]}, "phi": [0.6], "n_particles": 200,
+                        "seeds": [1]},
+    }},
+}
+
+
+def test_case_names_follow_design():
+    assert cp.case_name("bidisperse", delta=2, zeta=0.65) == "bi_d2_z0.65"
+    assert cp.case_name("bidisperse", delta=3, zeta=0.15) == "bi_d3_z0.15"
+    assert cp.case_name("bidisperse", delta=2, zeta=1.0) == "mono"
+    assert cp.case_name("normal", alpha=0.2) == "normal_a0.20"
+    assert cp.case_name("eqbi_lognormal", alpha=0.3) == "eqbi_lognormal_a0.30"
+    assert cp.case_name("normal", alpha=0.2, n_particles=2000, default_n=1000) == "normal_a0.20_N2000"
+    for name in ("mono", "bi_d2.5_z0.50", "lognormal_a0.05_N2000", "eqbi_normal_a0.10"):
+        info = cp.parse_case(name)
+        assert cp.case_name(info["family"], delta=info["delta"], zeta=info["zeta"],
+                            alpha=info["alpha"], n_particles=info["n_suffix"],
+                            default_n=1 if info["n_suffix"] else None) == name
+    with pytest.raises(UserError):
+        cp.parse_case("bidisperse_2")
+
+
+def test_expand_dedups_mono_and_counts_jobs():
+    jobs = cp.expand_campaign(CFG)
+    keys = [(j.case, j.phi_str, j.seed) for j in jobs]
+    assert len(keys) == len(set(keys))
+    cases = cp.cases_of(jobs)
+    assert "mono" in cases and "bi_d2_z0.00" not in cases
+    # eta_vs_zeta: 2 delta x 2 zeta (+ mono) at 1 phi; collapse: mono + 1 case at 2 phi
+    # (mono and bi_d2_z0.65 at 0.6 shared); poly: 4 cases; finite size: 1 case, 1 seed
+    n_cases_phi = 4 + 1 + 1 + 1 + 4
+    assert len(jobs) == 2 * n_cases_phi + 1
+    fs = [j for j in jobs if j.case == "normal_a0.20_N200"]
+    assert len(fs) == 1 and fs[0].n_particles == 200
+    assert all(j.path.startswith("results/runs/case~") for j in jobs)
+    assert cp.job_index(jobs)[("mono", "0.60", 2)].strain == 3.0
+    assert cp.psd_cases(jobs) == {"normal_a0.20": 100, "lognormal_a0.30": 100,
+                                  "eqbi_normal_a0.20": 100, "eqbi_lognormal_a0.30": 100,
+                                  "normal_a0.20_N200": 200}
+
+
+def test_conflicting_groups_and_bad_phi_are_user_errors():
+    bad = {"simulation": CFG["simulation"], "campaign": {"groups": {
+        "a": {"mono": True, "phi": [0.6]}, "b": {"mono": True, "phi": [0.6], "strain": 9.0}}}}
+    with pytest.raises(UserError, match="different strain"):
+        cp.expand_campaign(bad)
+    with pytest.raises(UserError, match="two decimals"):
+        cp.expand_campaign({"campaign": {"groups": {"a": {"mono": True, "phi": [0.605]}}}})
+    with pytest.raises(UserError, match="no campaign.groups"):
+        cp.expand_campaign({})
+
+
+def test_resources_scale_with_size_and_strain():
+    cost = cp.simulation_settings({})["cost"]
+    small = cp.estimate_resources(100, 1.0, cost)
+    big = cp.estimate_resources(2000, 30.0, cost)
+    assert small["runtime"] >= 2 and big["runtime"] > 10 * small["runtime"]
+    assert big["mem_mb"] > small["mem_mb"]
+
+
+def test_dataset_selections():
+    jobs = cp.expand_campaign(CFG)
+    ps = cp.dataset_runs(jobs, "particle_stress", CFG)
+    assert {j.case for j in ps} == {"normal_a0.20", "lognormal_a0.30", "eqbi_normal_a0.20",
+                                    "eqbi_lognormal_a0.30", "normal_a0.20_N200"}
+    pd = cp.dataset_runs(jobs, "pair_distribution", CFG)
+    assert {j.case for j in pd} == {"bi_d2_z0.50", "bi_d2_z0.65"}
+    assert len(cp.dataset_runs(jobs, "rheology", CFG)) == len(jobs)
