@@ -9,7 +9,8 @@ Contract
   :func:`label` looks them up with a clear error for an unknown name.
 - :func:`save_figure` writes the PDF and the PNG with fixed metadata, so that two runs on the
   same inputs give byte-identical files (``CreationDate``/``Software`` removed from the PDF,
-  no timestamp in the PNG; ``SOURCE_DATE_EPOCH`` is set to 0 if unset, for older backends).
+  no timestamp in the PNG; ``SOURCE_DATE_EPOCH`` is set to :data:`SOURCE_DATE_EPOCH` if unset,
+  which fixes the timestamps fontTools writes into embedded fonts).
 - :func:`panel_label` writes "a)", "b)" ... in the corner of a panel, as the paper does.
 - :data:`COLORS`, :data:`MARKERS`, :func:`series_color` give a stable cycle (colour-blind safe)
   so that the same case has the same colour in every figure.
@@ -20,6 +21,7 @@ Figure sizes are in inches: :data:`SINGLE_COLUMN` and :data:`DOUBLE_COLUMN` widt
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 from collections.abc import Iterator
 from pathlib import Path
@@ -29,6 +31,13 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+
+# fontTools warns about the (harmless) 1970 timestamps of matplotlib's bundled cm fonts when it
+# subsets them for the PDF; keep the logs quiet
+logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
+
+#: fixed timestamp (2018-01-01T00:00Z) for SOURCE_DATE_EPOCH; 0 makes fontTools warn
+SOURCE_DATE_EPOCH = "1514764800"
 
 #: figure widths [inch]
 SINGLE_COLUMN = 3.4
@@ -117,14 +126,14 @@ def rc_params() -> dict:
 
 def use_style() -> None:
     """Apply the house style globally (idempotent)."""
-    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
+    os.environ.setdefault("SOURCE_DATE_EPOCH", SOURCE_DATE_EPOCH)
     matplotlib.rcParams.update(_RC)
 
 
 @contextlib.contextmanager
 def style_context() -> Iterator[None]:
     """Apply the house style inside a ``with`` block only."""
-    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
+    os.environ.setdefault("SOURCE_DATE_EPOCH", SOURCE_DATE_EPOCH)
     with matplotlib.rc_context(_RC):
         yield
 
@@ -181,7 +190,7 @@ def save_figure(fig, pdf_path: str | os.PathLike, png_path: str | os.PathLike | 
 
     Parent directories are created. The figure is closed afterwards unless ``close=False``.
     """
-    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
+    os.environ.setdefault("SOURCE_DATE_EPOCH", SOURCE_DATE_EPOCH)
     for path in (pdf_path, png_path):
         if path is not None:
             Path(path).parent.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,98 @@
+# Size-distribution stage: sampled polydisperse cases, their equivalent bidisperse radius
+# sets, and the two size-distribution figures of the paper. Logic: polysusp.psd, polysusp.figures.
+
+
+wildcard_constraints:
+    case=POLY_CASE_PATTERN,
+
+
+rule psd_sample:
+    """Best-fitting sample of N radii of one polydisperse case (e.g. normal_a0.20, lognormal_a0.30_N2000)."""
+    input:
+        src=package_sources("psd"),
+    output:
+        ensure("results/psd/{case}.nc", non_empty=True),
+    params:
+        kwargs=psd_sample_params,
+    log:
+        "results/logs/psd/{case}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/psd_sample.py"
+
+
+rule psd_equivalent:
+    """Equivalent bidisperse radius set of one polydisperse case (eqbi_<case>)."""
+    input:
+        psd="results/psd/{case}.nc",
+        src=package_sources("psd"),
+    output:
+        ensure("results/psd/eqbi_{case}.nc", non_empty=True),
+    params:
+        kwargs=psd_equivalent_params,
+    log:
+        "results/logs/psd/eqbi_{case}.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/psd_equivalent.py"
+
+
+rule fig_psd_pdf:
+    """Paper figure: probability density functions of normal and log-normal radii for each alpha."""
+    input:
+        src=package_sources("psd", "figures/style", "figures/psd_pdf"),
+    output:
+        pdf="results/figures/psd_pdf.pdf",
+        png="results/figures/psd_pdf.png",
+    params:
+        alphas=lambda w: {f: list(PSD["pdf_alphas"].get(f, [])) for f in FAMILIES},
+    log:
+        "results/logs/figures/psd_pdf.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig_psd_pdf.py"
+
+
+rule fig_psd_hist:
+    """Paper figure: histograms at alpha = psd.hist_alpha with the equivalent bidisperse system and the pdf."""
+    input:
+        normal=f"results/psd/{case_name('normal', PSD['hist_alpha'])}.nc",
+        lognormal=f"results/psd/{case_name('lognormal', PSD['hist_alpha'])}.nc",
+        eqbi_normal=f"results/psd/eqbi_{case_name('normal', PSD['hist_alpha'])}.nc",
+        eqbi_lognormal=f"results/psd/eqbi_{case_name('lognormal', PSD['hist_alpha'])}.nc",
+        src=package_sources("psd", "figures/style", "figures/psd_hist"),
+    output:
+        pdf="results/figures/psd_hist.pdf",
+        png="results/figures/psd_hist.png",
+    log:
+        "results/logs/figures/psd_hist.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig_psd_hist.py"
+
+
+rule psd:
+    """All sampled cases of the config and their equivalent bidisperse radius sets."""
+    input:
+        expand("results/psd/{case}.nc", case=psd_cases()),
+        expand("results/psd/eqbi_{case}.nc", case=psd_cases()),
+
+
+ALL_TARGETS.extend(
+    expand("results/psd/{case}.nc", case=psd_cases())
+    + expand("results/psd/eqbi_{case}.nc", case=psd_cases())
+    + rules.fig_psd_pdf.output
+    + rules.fig_psd_hist.output
+)
