@@ -167,6 +167,15 @@ def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
         c = cid[i]
         members[fill[c]] = i
         fill[c] += 1
+    # positions and radii in cell order, for contiguous reads in the inner loop
+    xs = np.empty((n, 3))
+    as_ = np.empty(n)
+    for p in range(n):
+        j = members[p]
+        xs[p, 0] = x[j, 0]
+        xs[p, 1] = x[j, 1]
+        xs[p, 2] = x[j, 2]
+        as_[p] = a[j]
 
     # neighbour offsets per direction (a one-cell direction only has offset 0)
     dzs = np.array([-1, 0, 1]) if nz >= 3 else np.array([0])
@@ -183,6 +192,10 @@ def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
         ix = cix[i]
         iy = ciy[i]
         iz = ciz[i]
+        xi0 = x[i, 0]
+        xi1 = x[i, 1]
+        xi2 = x[i, 2]
+        ai = a[i]
         nrow = 0
         for oy in dys:
             jy = iy + oy
@@ -219,18 +232,12 @@ def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
                         if j <= i:
                             continue
                         dx, dy, dz, _k = min_image(
-                            x[j, 0] - x[i, 0],
-                            x[j, 1] - x[i, 1],
-                            x[j, 2] - x[i, 2],
-                            Lx,
-                            Ly,
-                            Lz,
-                            s_le,
+                            xs[p, 0] - xi0, xs[p, 1] - xi1, xs[p, 2] - xi2, Lx, Ly, Lz, s_le
                         )
                         r2 = dx * dx + dy * dy + dz * dz
                         if r2 >= w2:
                             continue
-                        rc = lub_range(a[i], a[j], xi_max) + skin
+                        rc = lub_range(ai, as_[p], xi_max) + skin
                         if r2 < rc * rc:
                             if nrow >= row.shape[0]:
                                 row = _grow(row, nrow)
