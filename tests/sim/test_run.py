@@ -24,7 +24,7 @@ import xarray as xr
 from polysusp.errors import SimulationError, UserError
 from polysusp.sim.box import le_offset, wrap_positions
 from polysusp.sim.checkpoint import CheckpointWarning, read_checkpoint
-from polysusp.sim.run import RunSpec, default_kn, run_simulation
+from polysusp.sim.run import RunSpec, run_simulation
 
 HERE = Path(__file__).resolve().parent
 
@@ -32,6 +32,8 @@ HERE = Path(__file__).resolve().parent
 @dataclass(frozen=True)
 class FakeParams:
     disp_max: float = 2e-3
+    kn: float = 1e4
+    kt: float = 5e3
     fail_at_strain: float = math.inf  # raise SimulationError once the strain passes this
 
 
@@ -103,7 +105,8 @@ class FakeEngine:
         self.x[:, 1:] += dt * v[:, 1:]
         self.strain += dt
         wrap_positions(self.x, *self.box, self.s_le)
-        self.mem = np.mod(self.mem + dt * 50 * np.sin(self.x[:, 0] * self.x[:, 2]), 2 * np.pi)
+        self.mem = np.mod(self.mem + dt * 50 * np.sin(self.x[:, 0] * self.x[:, 2])
+                          + dt * p.kn * 1e-3, 2 * np.pi)
         self.n_steps += 1
         if self.strain > p.fail_at_strain:
             raise SimulationError(f"fake overlap of particles 0 and 1 at strain {self.strain:.4g}")
@@ -128,8 +131,14 @@ class FakeEngine:
         return FakeSample(
             eta_r=1 + eh + ec, N1=n1h + n1c, N2=n2h + n2c, Pi=pih + pic, eta_r_hyd=1 + eh,
             eta_r_con=ec, N1_hyd=n1h, N1_con=n1c, N2_hyd=n2h, N2_con=n2c, Pi_hyd=pih, Pi_con=pic,
-            max_overlap=float(np.abs(self.mem).max()) * 1e-3, mean_overlap=float(self.mem.mean()) * 1e-3,
+            max_overlap=500 / self.params.kn * (1 + 0.1 * np.sin(self.mem).max()),
+            mean_overlap=float(self.mem.mean()) * 1e-3,
             contact_number=float(np.sum(np.cos(self.mem) > 0)) * 2 / n, S_hyd=sh, S_con=sc)
+
+    def set_stiffness(self, kn, kt=None):
+        from dataclasses import replace
+
+        self.params = replace(self.params, kn=kn, kt=kn / 2 if kt is None else kt)
 
     def get_state(self):
         return {"x": self.x.copy(), "a": self.a.copy(), "box": np.array(self.box),
@@ -235,6 +244,27 @@ def test_resume_after_crash_is_bit_identical(tmp_path):
     assert not ckpt.exists()
 
 
+def test_kn_tuning_during_transient_and_exact_resume(tmp_path):
+    spec = fake_spec(strain=0.6, transient=0.5, tune_kn=True)
+    ref = run(spec, tmp_path / "ref.nc")
+    with xr.open_dataset(ref) as ds:
+        kn = ds.kn.values
+        assert kn[0] == 1e4 and ds.attrs["param_kn"] == 1e4
+        after = ds.strain.values > 0.5 + 1e-9
+        assert np.all(kn[after] == kn[-1]) and kn[-1] > 1e4  # raised, then fixed
+        assert ds.attrs["kn_final"] == kn[-1] and ds.attrs["kt_final"] == kn[-1] / 2
+        assert np.all(np.diff(kn) >= 0)
+        assert ds.max_overlap.values[-1] < 0.03
+    out = tmp_path / "r.nc"
+    with pytest.raises(Crash):
+        run(fake_spec(strain=0.6, transient=0.5, tune_kn=True, checkpoint_every=1e-9), out,
+            engine_cls=crashing(400))
+    assert read_checkpoint(tmp_path / "r.nc.ckpt")["springs"]["kn"] > 1e4
+    run(spec, out, resume=True)
+    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
+        assert r.identical(o)
+
+
 def test_resume_without_checkpoint_starts_afresh(tmp_path):
     ref = run(fake_spec(), tmp_path / "ref.nc")
     out = run(fake_spec(), tmp_path / "r.nc", resume=True)
@@ -293,14 +323,6 @@ def test_spec_validation():
     with pytest.raises(UserError, match="phi"):
         RunSpec(a=np.ones(10), phi=0.8, strain=1.0, params=FakeParams(), transient=0)
     fake_spec(strain=0.0, transient=5.0)  # strain 0: transient irrelevant
-
-
-def test_default_kn_rule():
-    assert default_kn(0.3) == 1e4 and default_kn(0.5) == pytest.approx(1e4)
-    assert default_kn(0.55) == pytest.approx(2.81e4, rel=0.01)
-    assert default_kn(0.60) == pytest.approx(2.67e5, rel=0.01)
-    assert default_kn(0.62) == default_kn(0.7) == 3e5
-    assert all(np.diff([default_kn(p) for p in np.linspace(0.4, 0.65, 30)]) >= 0)
 
 
 SIGKILL_SCRIPT = textwrap.dedent("""

@@ -19,6 +19,8 @@ import numpy as np
 
 from ..errors import UserError
 
+DEFAULT_TRANSIENT = 2.0  # strain (Pednekar et al. 2018 discard the first 2 strain units)
+
 
 def register(subparsers) -> None:
     """Add the ``simulate`` sub-command."""
@@ -45,8 +47,10 @@ def register(subparsers) -> None:
     run.add_argument("--strain", type=float, required=True,
                      help="run length in strain units; 0 computes only the stress of the initial "
                           "configuration")
-    run.add_argument("--transient", type=float, default=2.0,
-                     help="strain discarded from the per-particle and pair averages (2; < --strain)")
+    run.add_argument("--transient", type=float, default=None,
+                     help="strain discarded from the per-particle and pair averages and used for "
+                          "kn tuning; must be < --strain (default 2, or half the run if "
+                          "--strain <= 2)")
     run.add_argument("--sample-interval", type=float, default=0.01,
                      help="strain between samples (0.01)")
     run.add_argument("--snapshots", type=int, default=0,
@@ -57,7 +61,10 @@ def register(subparsers) -> None:
     mod = p.add_argument_group("model (docs/model.md; units 6 pi eta0 a gammadot)")
     mod.add_argument("--mu", type=float, default=0.2, help="friction coefficient (0.2)")
     mod.add_argument("--kn", type=float,
-                     help="normal spring constant (default: stiffness rule polysusp.sim.run.default_kn(phi))")
+                     help="normal spring constant (default: polysusp.sim.stiffness.initial_stiffness"
+                          "(phi), then raised during the transient until max overlaps < 3%%)")
+    mod.add_argument("--no-kn-tune", action="store_true",
+                     help="keep the default kn fixed (no tuning during the transient)")
     mod.add_argument("--kt", type=float, help="tangential spring constant (default kn/2)")
     mod.add_argument("--tc", type=float, default=1e-3,
                      help="normal contact relaxation time in strain (1e-3; <= 0: lubrication at contact)")
@@ -152,11 +159,10 @@ def _radius_set(args) -> tuple[np.ndarray, float, dict]:
 
 def _init_config(args):
     """(radii, phi, x, box, metadata) from --init-config."""
-    from . import io as sim_io
-
     path = Path(args.init_config)
     if not path.is_file():
         raise UserError(f"configuration file {path} does not exist.")
+    from . import io as sim_io
     conf = sim_io.read_lfdem_config(path)
     x, a, box = conf["x"], conf["a"], conf["box"]
     phi = float(np.sum(4.0 / 3.0 * math.pi * np.asarray(a) ** 3) / np.prod(box))
@@ -174,7 +180,8 @@ def _init_config(args):
 def build_spec(args):
     """RunSpec from parsed options (raises UserError on bad options)."""
     from .params import ModelParams
-    from .run import RunSpec, default_kn
+    from .run import RunSpec
+    from .stiffness import initial_stiffness
 
     x = box = None
     if args.init_config:
@@ -183,9 +190,17 @@ def build_spec(args):
         a, phi, meta = _radius_set(args)
     if not (0.0 < phi < 0.74):
         raise UserError(f"--phi must lie in (0, 0.74) (got {phi:g}).")
+    transient = args.transient
+    if transient is None:
+        transient = DEFAULT_TRANSIENT if args.strain > DEFAULT_TRANSIENT else 0.5 * args.strain
+        if 0 < args.strain <= DEFAULT_TRANSIENT:
+            print(f"simulate: short run: transient set to {transient:g} (half of --strain)",
+                  file=sys.stderr)
+    tune = args.kn is None and not args.no_kn_tune and args.strain > 0
     if args.kn is None:
-        kn = default_kn(phi)
-        meta["kn_rule"] = "default_kn(phi): 1e4 (eta_MP(phi)/eta_MP(0.5)), phi_m=0.624, in [1e4, 3e5]"
+        kn = initial_stiffness(phi)
+        meta["kn_rule"] = "sim.stiffness.initial_stiffness(phi)" + (
+            " + StiffnessTuner during the transient" if tune else "")
     else:
         kn = args.kn
         meta["kn_rule"] = "given"
@@ -193,9 +208,9 @@ def build_spec(args):
                          sd_coeff=args.sd_coeff, lubrication=args.lubrication,
                          rot_stresslet=args.rot_stresslet, solver=args.solver)
     return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
-                   transient=args.transient, sample_interval=args.sample_interval, x=x, box=box,
+                   transient=transient, sample_interval=args.sample_interval, x=x, box=box,
                    snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,
-                   write_config=args.write_config, metadata=meta)
+                   write_config=args.write_config, metadata=meta, tune_kn=tune)
 
 
 def _set_threads(n):

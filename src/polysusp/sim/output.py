@@ -41,6 +41,7 @@ SERIES = {
     "contact_number": ("1", "contacts per particle, 2 n_contacts / N"),
     "dt": ("1", "last adaptive time step before the sample, in strain (NaN at the first sample)"),
     "n_steps": ("1", "time steps taken since the start of the run"),
+    "kn": ("6 pi eta0 a_ref gammadot", "normal spring constant in force at the sample"),
 }
 
 #: stresslet components stored per particle (symmetric tensor)

@@ -9,6 +9,8 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
   at ``spec.strain``; every step is shortened (``engine.step(max_dt)``) so that the run lands
   on these strains. Sample 0 is the given configuration before any step, so ``strain = 0``
   gives the instantaneous stress of the initial configuration (model.md 11.4).
+* With ``tune_kn`` the contact stiffness is raised during the transient only
+  (:mod:`.stiffness`), so the averaged part of the run has one fixed kn (series ``kn``).
 * Samples at nominal strain >= ``transient`` enter the time-averaged per-particle stresslets and
   the pair histograms (:mod:`.pairhist`); with ``strain = 0`` the single sample is used.
 * Every ``checkpoint_every`` seconds of wall time (and on SIGTERM, e.g. a cluster wall-time
@@ -46,30 +48,8 @@ from .output import SERIES, build_run_dataset, tensor_components, write_run_file
 from .pairhist import PairHistogram
 from .progress import Progress
 
-#: Maron-Pierce maximum packing (monodisperse, mu = 0.2; Pednekar et al. 2018) used by the
-#: stiffness rule.
-PHI_M_MONO = 0.624
-KN_REF, PHI_REF, KN_MIN, KN_MAX = 1.0e4, 0.5, 1.0e4, 3.0e5
-
 SIX_PI = 6.0 * math.pi
-SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps")]
-
-
-def default_kn(phi: float) -> float:
-    """Default normal stiffness kn [6 pi eta0 a_ref gammadot] for volume fraction ``phi``.
-
-    Contact forces scale with the stress, so at a fixed target overlap kn ~ eta_r (model.md 4.8).
-    Rule: ``kn = 1e4 * eta_MP(phi) / eta_MP(0.5)`` with the monodisperse Maron-Pierce viscosity
-    ``eta_MP = (1 - phi/0.624)^-2``, clipped to ``[1e4, 3e5]``: 1e4 up to phi = 0.5, 2.8e4 at
-    0.55, 2.7e5 at 0.60 (the range model.md 4.8 calls typical). Polydisperse systems have lower
-    viscosity, so this errs on the stiff side; the stiffness convergence check of issue 3 must
-    confirm it. kt defaults to kn / 2.
-    """
-    phi = float(phi)
-    if not phi < PHI_M_MONO:
-        return KN_MAX
-    ratio = ((1.0 - PHI_REF / PHI_M_MONO) / (1.0 - phi / PHI_M_MONO)) ** 2
-    return float(min(KN_MAX, max(KN_MIN, KN_REF * ratio)))
+SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn")]
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,7 +64,10 @@ class RunSpec:
     of stored configurations (evenly spaced, the last at the end); checkpoint_every: wall
     seconds between checkpoints; write_config: LF_DEM file for the final configuration;
     pair_r_max [small radii] / pair_bin [small radii]: histogram range and cell size;
-    metadata: extra attributes for the run file (radius source, delta, zeta, ...).
+    metadata: extra attributes for the run file (radius source, delta, zeta, ...);
+    tune_kn: raise kn (and kt in proportion) during the transient with
+    :class:`polysusp.sim.stiffness.StiffnessTuner` so that the sampled maximum overlap stays
+    below ``overlap_target``; kn is fixed after the transient (time series ``kn``).
     """
 
     a: np.ndarray
@@ -102,6 +85,8 @@ class RunSpec:
     pair_r_max: float | None = None
     pair_bin: float = 0.1
     metadata: dict = field(default_factory=dict)
+    tune_kn: bool = False
+    overlap_target: float = 0.03
 
     def __post_init__(self):
         a = np.ascontiguousarray(self.a, dtype=np.float64)
@@ -136,6 +121,8 @@ class RunSpec:
             object.__setattr__(self, "box", tuple(float(b) for b in self.box))
         if int(self.snapshots) < 0:
             raise UserError(f"--snapshots must be >= 0 (got {self.snapshots}).")
+        if self.tune_kn and not self.overlap_target > 0:
+            raise UserError(f"the overlap target must be > 0 (got {self.overlap_target}).")
         if not self.checkpoint_every > 0:
             raise UserError(f"--checkpoint-every must be > 0 seconds (got {self.checkpoint_every}).")
 
@@ -174,6 +161,8 @@ class RunSpec:
             "run_strain": float(self.strain), "transient": self.effective_transient,
             "sample_interval": float(self.sample_interval),
             "initial_configuration": "given" if self.x is not None else "random (sim.initial)",
+            "kn_tuned": bool(self.tune_kn),
+            "overlap_target": float(self.overlap_target) if self.tune_kn else math.nan,
         }
         d.update(self.param_attrs())
         d.update({k: v for k, v in self.metadata.items()})
@@ -190,7 +179,8 @@ class RunSpec:
         h.update(repr(items).encode())
         h.update(repr((float(self.phi), float(self.strain), int(self.seed), float(self.transient),
                        float(self.sample_interval), int(self.snapshots), self.pair_r_max,
-                       float(self.pair_bin))).encode())
+                       float(self.pair_bin), bool(self.tune_kn),
+                       float(self.overlap_target))).encode())
         return h.hexdigest()
 
 
@@ -211,14 +201,24 @@ class _Accumulators:
         self.snap_strain = np.full(len(self.snap_idx), np.nan)
         self.pair = PairHistogram.for_radii(spec.a, box, r_max=spec.pair_r_max,
                                             bin_width=spec.pair_bin)
+        self.tuner = None
+        if spec.tune_kn and spec.effective_transient > 0:
+            from .stiffness import StiffnessTuner
+
+            self.tuner = StiffnessTuner(transient=spec.effective_transient,
+                                        target=spec.overlap_target)
 
     def get_state(self) -> dict:
-        return {
+        d = {
             "series": dict(self.series), "strain": self.strain, "k_next": int(self.k_next),
             "last_dt": float(self.last_dt), "s_hyd": self.s_hyd, "s_con": self.s_con,
             "n_avg": int(self.n_avg), "snap_x": self.snap_x, "snap_strain": self.snap_strain,
             "pair": self.pair.get_state(),
         }
+        if self.tuner is not None:
+            d["tuner"] = {"samples": np.array(self.tuner._samples, dtype=np.float64),
+                          "window_start": float(self.tuner._window_start)}
+        return d
 
     def set_state(self, d: dict):
         for name in SERIES:
@@ -232,6 +232,9 @@ class _Accumulators:
         self.snap_x = np.array(d["snap_x"], dtype=np.float64).reshape(self.snap_x.shape)
         self.snap_strain = np.array(d["snap_strain"], dtype=np.float64).reshape(self.snap_strain.shape)
         self.pair.set_state(d["pair"])
+        if self.tuner is not None:
+            self.tuner._samples = [float(v) for v in np.atleast_1d(d["tuner"]["samples"])]
+            self.tuner._window_start = float(d["tuner"]["window_start"])
 
 
 def _initial_state(spec: RunSpec):
@@ -251,6 +254,7 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
         acc.series[name][k] = float(getattr(smp, name))
     acc.series["dt"][k] = acc.last_dt
     acc.series["n_steps"][k] = float(engine.n_steps)
+    acc.series["kn"][k] = float(getattr(engine.params, "kn", math.nan))
     acc.strain[k] = float(engine.strain)
     if not math.isfinite(acc.series["eta_r"][k]):
         raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
@@ -266,6 +270,11 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
         acc.snap_x[j] = np.asarray(engine.x, dtype=np.float64)
         acc.snap_strain[j] = float(engine.strain)
     acc.k_next = k + 1
+    if acc.tuner is not None:
+        kn = float(engine.params.kn)
+        new = acc.tuner.update(spec.nominal_strain(k), float(smp.max_overlap), kn)
+        if new is not None and new != kn:
+            engine.set_stiffness(new, float(engine.params.kt) * new / kn)
     return smp
 
 
@@ -291,8 +300,18 @@ class _TermFlag:
 
 
 def _ckpt_payload(spec, engine, acc) -> dict:
+    springs = {"kn": float(getattr(engine.params, "kn", math.nan)),
+               "kt": float(getattr(engine.params, "kt", math.nan))}
     return {"fingerprint": spec.fingerprint(), "engine": engine.get_state(),
-            "acc": acc.get_state()}
+            "acc": acc.get_state(), "springs": springs}
+
+
+def _resume_params(spec: RunSpec, payload: dict):
+    """The model parameters in force when the checkpoint was written (kn may be tuned)."""
+    if not spec.tune_kn:
+        return spec.params
+    springs = payload["springs"]
+    return dataclasses.replace(spec.params, kn=springs["kn"], kt=springs["kt"])
 
 
 def _write_final_config(spec: RunSpec, engine, path):
@@ -324,7 +343,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
         raise UserError(f"checkpoint {ckpt} belongs to a run with different inputs; delete it or "
                         f"run without --resume.")
     if payload is not None:
-        engine = engine_cls.from_state(payload["engine"], spec.params)
+        engine = engine_cls.from_state(payload["engine"], _resume_params(spec, payload))
         acc = _Accumulators(spec, tuple(engine.box))
         acc.set_state(payload["acc"])
         print(f"simulate: resuming from {ckpt} at strain {engine.strain:.6g} "
@@ -402,7 +421,9 @@ def _dataset(spec: RunSpec, engine, acc: _Accumulators):
     attrs = spec.attrs()
     attrs.update({"box_lx": box[0], "box_ly": box[1], "box_lz": box[2],
                   "phi_actual": float(np.sum(4.0 / 3.0 * math.pi * spec.a**3) / np.prod(box)),
-                  "n_averaged_samples": int(acc.n_avg), "n_steps_total": int(engine.n_steps)})
+                  "n_averaged_samples": int(acc.n_avg), "n_steps_total": int(engine.n_steps),
+                  "kn_final": float(getattr(engine.params, "kn", math.nan)),
+                  "kt_final": float(getattr(engine.params, "kt", math.nan))})
     return build_run_dataset(
         strain=acc.strain, series=acc.series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
         n_avg=acc.n_avg, pair=acc.pair.result() if acc.pair.n_frames else None,

@@ -1,0 +1,191 @@
+"""``polysusp simulate`` with the real engine: runs, bad options, failures, kill and resume."""
+
+from __future__ import annotations
+
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from polysusp.cli import main
+
+DATA = Path("/work/shared/docs/data")
+STATIC = DATA / "static_check_N200_phi0.45_lfdem_axes.dat"
+
+
+def simulate(*args) -> int:
+    return main(["simulate", *map(str, args)])
+
+
+def test_short_mono_run(tmp_path, capsys):
+    out = tmp_path / "r.nc"
+    assert simulate("--mono", "--n", 40, "--phi", 0.5, "--strain", 0.1, "--no-progress",
+                    "--snapshots", 2, "-o", out) == 0
+    with xr.open_dataset(out) as ds:
+        assert ds.sizes["time"] == 11 and ds.sizes["particle"] == 40
+        assert np.all(np.isfinite(ds.eta_r)) and np.all(ds.eta_r > 1)
+        np.testing.assert_allclose(ds.eta_r, ds.eta_r_hyd + ds.eta_r_con, rtol=1e-12)
+        assert ds.attrs["transient"] == 0.05 and ds.attrs["param_mu"] == 0.2
+        assert ds.attrs["kn_rule"].startswith("sim.stiffness.initial_stiffness")
+        assert ds.snapshot_x.shape == (2, 40, 3) and np.all(np.isfinite(ds.snapshot_x))
+        vol = ds.attrs["box_lx"] * ds.attrs["box_ly"] * ds.attrs["box_lz"]
+        after = ds.strain.values >= 0.05 - 1e-12
+        eta_from_particles = 1 + (ds.stress_hyd.sel(component="xy").sum()
+                                  + ds.stress_con.sel(component="xy").sum()) / vol
+        np.testing.assert_allclose(eta_from_particles, ds.eta_r.values[after].mean(), rtol=1e-10)
+    assert not (tmp_path / "r.nc.ckpt").exists()
+    assert "wrote" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("sd, eta", [(1e-12, 4.627412), (1.0, 5.202705)])
+def test_static_check_from_lfdem_config(tmp_path, sd, eta):
+    """model.md 11.4: stress of the 200-particle LF_DEM configuration at strain 0."""
+    pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
+    out = tmp_path / "s.nc"
+    assert simulate("--init-config", STATIC, "--strain", 0, "--mu", 0, "--sd-coeff", sd,
+                    "--no-progress", "-o", out) == 0
+    with xr.open_dataset(out) as ds:
+        assert ds.sizes["time"] == 1 and ds.attrs["n_particles"] == 200
+        assert round(float(ds.eta_r[0]), 6) == eta
+        assert ds.attrs["phi"] == pytest.approx(0.45, abs=1e-4)
+        if sd == 1e-12:
+            assert round(float(ds.N1[0]), 6) == -0.104059
+            assert round(float(ds.N2[0]), 6) == -0.063103
+            assert round(float(ds.Pi[0]), 6) == 0.115407
+
+
+def test_write_config_round_trip(tmp_path):
+    pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
+    conf = tmp_path / "final.dat"
+    assert simulate("--init-config", STATIC, "--strain", 0, "--mu", 0, "--no-progress",
+                    "--write-config", conf, "-o", tmp_path / "a.nc") == 0
+    assert simulate("--init-config", conf, "--strain", 0, "--mu", 0, "--no-progress",
+                    "-o", tmp_path / "b.nc") == 0
+    with xr.open_dataset(tmp_path / "a.nc") as a, xr.open_dataset(tmp_path / "b.nc") as b:
+        np.testing.assert_allclose(a.eta_r, b.eta_r, rtol=1e-5)
+
+
+def test_radius_sources(tmp_path):
+    txt = tmp_path / "radii.txt"
+    np.savetxt(txt, np.r_[np.full(20, 0.8), np.full(10, 1.4)])
+    nc = tmp_path / "radii.nc"
+    xr.Dataset({"radius": ("particle", np.r_[np.full(20, 0.8), np.full(10, 1.4)])}).to_netcdf(nc)
+    for src in (["--radii", txt], ["--radii", nc], ["--bidisperse", 1.75, 0.5, "--n", 30]):
+        out = tmp_path / "r.nc"
+        assert simulate(*src, "--phi", 0.4, "--strain", 0, "--no-progress", "-o", out) == 0
+        with xr.open_dataset(out) as ds:
+            assert ds.sizes["particle"] == 30 and list(ds.pair.values) == ["ss", "ls", "ll"]
+            assert np.isfinite(ds.eta_r[0])
+            if src[0] == "--bidisperse":
+                assert ds.attrs["delta"] == 1.75 and ds.attrs["zeta"] == 0.5
+                np.testing.assert_allclose(ds.radius.mean(), 1.0)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--phi", 0.5, "--n", 10, "--strain", 1], "exactly one of"),
+    (["--mono", "--bidisperse", 2, 0.5, "--phi", 0.5, "--n", 10, "--strain", 1], "exactly one of"),
+    (["--mono", "--phi", 0.8, "--n", 10, "--strain", 1], "phi"),
+    (["--mono", "--n", 10, "--strain", 1], "--phi is required"),
+    (["--mono", "--phi", 0.5, "--strain", 1], "--n is required"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", -1], "strain"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--transient", 1], "transient"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--mu", -1], "mu"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--threads", 999], "threads"),
+    (["--bidisperse", 0.5, 0.5, "--phi", 0.5, "--n", 10, "--strain", 1], "delta"),
+    (["--radii", "/nonexistent/r.txt", "--phi", 0.5, "--strain", 1], "does not exist"),
+    (["--init-config", "/nonexistent/c.dat", "--strain", 0], "does not exist"),
+])
+def test_bad_options_give_one_line(tmp_path, capsys, args, message):
+    out = tmp_path / "r.nc"
+    assert simulate(*args, "-o", out) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("polysusp: error:") and message in err[-1]
+    assert "Traceback" not in "\n".join(err)
+    assert not out.exists()
+
+
+def test_bad_radius_files(tmp_path, capsys):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("1.0\n-0.5\n1.2\n")
+    nc = tmp_path / "novar.nc"
+    xr.Dataset({"r": ("particle", np.ones(5))}).to_netcdf(nc)
+    for path, message in ((bad, "positive"), (nc, "no variable 'radius'")):
+        assert simulate("--radii", path, "--phi", 0.4, "--strain", 0, "-o", tmp_path / "o.nc") == 2
+        assert message in capsys.readouterr().err
+    assert simulate("--radii", bad.with_name("x.txt"), "--phi", 0.4, "--strain", 0,
+                    "-o", tmp_path / "o.nc") == 2
+    good = tmp_path / "good.txt"
+    np.savetxt(good, np.ones(6))
+    assert simulate("--radii", good, "--n", 7, "--phi", 0.4, "--strain", 0,
+                    "-o", tmp_path / "o.nc") == 2
+    assert "disagrees" in capsys.readouterr().err
+    assert not (tmp_path / "o.nc").exists()
+
+
+def test_simulation_error_exit_3_without_result(tmp_path, capsys):
+    out = tmp_path / "r.nc"
+    code = simulate("--mono", "--n", 50, "--phi", 0.55, "--strain", 0.5, "--kn", 2, "--mu", 0,
+                    "--no-progress", "-o", out)
+    assert code == 3
+    err = capsys.readouterr().err
+    assert "simulation failed" in err and "overlap of particles" in err and "no run file" in err
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def _cli(*args):
+    exe = shutil.which("polysusp")
+    prog = [exe] if exe else [sys.executable, "-m", "polysusp.cli"]
+    return [*prog, "simulate"], list(map(str, args))
+
+
+def test_sigkill_and_resume_real_engine(tmp_path):
+    """Kill a real run with SIGKILL after a checkpoint, resume: bitwise-equal time series."""
+    common = ["--bidisperse", 1.4, 0.5, "--n", 30, "--phi", 0.5, "--strain", 0.8,
+              "--transient", 0.2, "--seed", 7, "--no-progress", "--checkpoint-every", 0.2]
+    prog, args = _cli(*common)
+    ref = tmp_path / "ref.nc"
+    res = subprocess.run(prog + args + ["-o", str(ref)], timeout=300, capture_output=True,
+                         text=True, check=False)
+    assert res.returncode == 0, res.stderr
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    proc = subprocess.Popen(prog + args + ["-o", str(out), "--resume"],
+                            stderr=subprocess.DEVNULL)
+    t0 = time.monotonic()
+    while not ckpt.exists() and proc.poll() is None and time.monotonic() - t0 < 120:
+        time.sleep(0.02)
+    time.sleep(np.random.default_rng().uniform(0.0, 0.5))
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    if out.exists():
+        pytest.skip("the run finished before it could be killed (machine too fast)")
+    assert ckpt.exists()
+    res = subprocess.run(prog + args + ["-o", str(out), "--resume"], check=True, timeout=300,
+                         capture_output=True, text=True)
+    assert "resuming from" in res.stderr
+    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
+        for name in r.data_vars:
+            np.testing.assert_array_equal(r[name].values, o[name].values, err_msg=name)
+        assert r.attrs["n_steps_total"] == o.attrs["n_steps_total"]
+    assert not ckpt.exists()
+
+
+def test_sigterm_writes_checkpoint(tmp_path):
+    """A wall-time kill (SIGTERM) saves a checkpoint before the process ends."""
+    prog, args = _cli("--mono", "--n", 30, "--phi", 0.5, "--strain", 2, "--transient", 1,
+                      "-o", tmp_path / "r.nc")
+    proc = subprocess.Popen(prog + args, stderr=subprocess.PIPE, text=True)
+    for line in proc.stderr:  # progress lines (not a TTY): the run loop is going
+        if "%" in line:
+            break
+    proc.send_signal(signal.SIGTERM)
+    err = proc.stderr.read()
+    proc.wait(timeout=120)
+    assert proc.returncode == 130 and "checkpoint written" in err
+    assert (tmp_path / "r.nc.ckpt").exists() and not (tmp_path / "r.nc").exists()
