@@ -107,3 +107,17 @@ def test_box_length():
         box_length(a, 1.2)
     with pytest.raises(UserError):
         box_length(-a, 0.4)
+
+
+def test_pair_separations_matches_min_image():
+    from polysusp.sim.box import pair_separations
+
+    rng = np.random.default_rng(2)
+    L = (9.0, 7.0, 8.0)
+    x = rng.random((40, 3)) * L
+    pi = rng.integers(0, 40, 100)
+    pj = rng.integers(0, 40, 100)
+    d, k = pair_separations(x, pi, pj, *L, 2.2)
+    for p in range(100):
+        ref = min_image(*(x[pj[p]] - x[pi[p]]), *L, 2.2)
+        assert tuple(d[p]) == ref[:3] and k[p] == ref[3]

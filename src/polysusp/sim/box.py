@@ -12,6 +12,8 @@ Contract
   velocity is ``V_j - V_i + gammadot * dy * e_x`` with the returned ``dy``.
 * ``wrap_positions(x, Lx, Ly, Lz, s_le)`` (numba, in place on an (N, 3) array) -> the wrapping
   rule of 2.2: crossing y by +Ly shifts x by -s_LE; then x, z are taken modulo the box.
+* ``pair_separations(x, pi, pj, Lx, Ly, Lz, s_le)`` (numba) -> ``(d (M, 3), k (M,))``, the
+  minimum image of every listed pair.
 * ``box_length(radii, phi)`` -> the side L of the cubic box holding ``radii`` at volume
   fraction ``phi`` (2.1).
 """
@@ -101,3 +103,22 @@ def box_length(radii, phi: float) -> float:
         raise UserError(f"volume fraction phi={phi} must lie strictly between 0 and 1.")
     volume = (4.0 * math.pi / 3.0) * float(np.sum(a**3)) / phi
     return volume ** (1.0 / 3.0)
+
+
+@njit(cache=True)
+def pair_separations(x, pi, pj, Lx, Ly, Lz, s_le):
+    """Minimum-image ``r_ij = x_j - x_i`` (M, 3) [length] and image index k (M,) of each pair."""
+    m = pi.shape[0]
+    d = np.empty((m, 3))
+    k = np.empty(m, dtype=np.int64)
+    for p in range(m):
+        i = pi[p]
+        j = pj[p]
+        dx, dy, dz, kk = min_image(
+            x[j, 0] - x[i, 0], x[j, 1] - x[i, 1], x[j, 2] - x[i, 2], Lx, Ly, Lz, s_le
+        )
+        d[p, 0] = dx
+        d[p, 1] = dy
+        d[p, 2] = dz
+        k[p] = kk
+    return d, k
