@@ -19,3 +19,93 @@ psd:
     normal: [0.05, 0.10, 0.15, 0.20]
     lognormal: [0.05, 0.10, 0.15, 0.20, 0.25, 0.30]
   hist_alpha: 0.2
+
+# Paper figures (polysusp.figures; workflow/rules/figures.smk). A figure whose data the tier
+# lacks is drawn from what exists, with a note on the figure.
+figures:
+  illustration:              # figure 1: slices of a polydisperse run and its equivalent
+    family: normal
+    alpha: 0.2
+    phi: 0.6
+    seed: null               # null: the smallest seed that both runs have
+    snapshot: -1             # last snapshot of the run file
+  eta_zeta:                  # figure 2
+    deltas: [2, 3, 4]
+    phi: 0.6
+  bidisperse_rheology:       # figure 3
+    delta: 3
+    phis: null               # null: every simulated phi >= phi_min
+    phi_min: 0.5
+  pair_distribution:         # figure 4
+    delta: 2
+    zetas: [0.15, 0.35, 0.5, 0.65, 0.85]
+    vmax: null               # null: shared scale up to the largest 99.5th percentile
+  collapse:                  # figure 5
+    deltas: [2, 3, 4]
+    zeta: 0.65
+    with_mono: true
+  collapse_poly:             # figure 7
+    deltas: [2, 3, 4]
+    zeta: 0.65
+    families: [normal, lognormal]
+  poly_rheology:             # figure 9
+    phis: null
+    phi_min: 0.5
+    with_mono: true
+  particle_stress:           # figure 10
+    quantity: stress_hyd_xy  # or eta_hyd (contribution to eta_r)
+    bin_width: 0.05          # [<a>]
+
+# Manuscript (workflow/rules/paper.smk): `snakemake -j2 paper` -> results/paper/paper.pdf.
+paper:
+  tex: paper/paper.tex
+  check_captions: true       # pdftotext must find every caption in the PDF
+
+# Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
+# Default tier: every case a figure needs, at N = 200 and 1.5 strain (0.5 transient), 1 seed:
+# about 80 runs of ~80 s each on one core (cost model below), i.e. roughly an hour with -j2.
+simulation:
+  n_particles: 200           # smallest N at which delta = 4 packs to phi = 0.6
+  strain: 1.5                # run length [strain] (paper 30)
+  transient: 0.5             # discarded start [strain] (paper 2)
+  sample_interval: 0.01      # strain between stress samples
+  seeds: [1]                 # one initial configuration per (case, phi)
+  snapshots: 2               # configurations stored per run file
+  threads: 1                 # one core per run; -j2 runs two at once
+  block_strain: 0.25         # batch-means block length [strain]
+  min_blocks: 4
+  model:
+    mu: 0.2                  # friction coefficient (paper)
+    # kn not set: polysusp simulate's phi-dependent stiffness rule (sim.run.default_kn)
+  cost:                      # measured: ~5e-5 s per particle-step, 4000-7000 steps per strain
+    seconds_per_particle_step: 5.0e-5
+    steps_per_strain: 5000.0
+
+campaign:
+  groups:
+    - name: eta_vs_zeta      # eta_r vs zeta at phi = 0.6 for delta = 2, 3, 4
+      mono: true
+      bidisperse: {delta: [2, 3, 4], zeta: [0.15, 0.35, 0.50, 0.65, 0.85]}
+      phi: [0.60]
+    - name: bidisperse_phi   # eta_r, N1, N2, Pi vs zeta at several phi, delta = 3
+      mono: true
+      bidisperse: {delta: [3], zeta: [0.15, 0.35, 0.50, 0.65, 0.85]}
+      phi: [0.54, 0.58, 0.60]
+    - name: collapse         # eta_r vs phi and vs phi/phi_m, zeta = 0.65 and mono
+      mono: true
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.45, 0.50, 0.54, 0.58, 0.60]
+    - name: polydisperse     # rheology vs alpha, with the equivalent bidisperse systems
+      normal: {alpha: [0.05, 0.10, 0.15, 0.20]}
+      lognormal: {alpha: [0.05, 0.10, 0.15, 0.20, 0.25, 0.30]}
+      equivalent: true
+      phi: [0.56, 0.60]
+    - name: finite_size      # the paper's N = 2000 check, here 2 x N
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      n_particles: 400
+      phi: [0.60]
+  particle_stress: {phi: 0.60}          # per-particle stress figure
+  pair_distribution: {delta: 2, phi: 0.60}
+  fit_min_points: 3
+  claims: {phi: 0.60, deltas: [2, 3, 4], collapse_tolerance: 0.15}

@@ -7,3 +7,50 @@ psd:
   cases:
     normal: [0.10, 0.20]
     lognormal: [0.20, 0.30]
+
+# Figures: same options as the default tier; panels without smoke data carry a note.
+figures:
+  poly_rheology:
+    phi_min: 0.4
+  bidisperse_rheology:
+    phi_min: 0.4
+
+paper:
+  check_captions: true
+
+# Tiny runs: N = 40, 0.5 strain, 1 seed, delta = 2 only (delta >= 3 does not pack at N < 100);
+# every dataset, fit and claim row exists (rows without data say n/a). ~25 runs of ~8 s.
+simulation:
+  n_particles: 40
+  strain: 0.5
+  transient: 0.1
+  seeds: [1]
+  snapshots: 1
+  block_strain: 0.1
+  min_blocks: 4
+  checkpoint_every: 60.0
+
+campaign:
+  groups:
+    - name: eta_vs_zeta
+      mono: true
+      bidisperse: {delta: [2], zeta: [0.35, 0.65]}
+      phi: [0.60]
+    - name: bidisperse_phi
+      mono: true
+      bidisperse: {delta: [2], zeta: [0.35, 0.65]}
+      phi: [0.55]
+    - name: collapse
+      mono: true
+      bidisperse: {delta: [2], zeta: [0.65]}
+      phi: [0.45, 0.50, 0.55, 0.60]
+    - name: polydisperse
+      normal: {alpha: [0.10, 0.20]}
+      lognormal: {alpha: [0.30]}
+      equivalent: true
+      phi: [0.55, 0.60]
+    - name: finite_size
+      normal: {alpha: [0.20]}
+      n_particles: 80
+      phi: [0.60]
+  claims: {deltas: [2]}

@@ -116,3 +116,15 @@ def test_plot_is_deterministic(tmp_path, name, rheology, fits, particle_stress,
     assert out[0] == out[1]
     assert out[0][0][:5] == b"%PDF-" and out[0][1][:8] == b"\x89PNG\r\n\x1a\n"
     assert len(out[0][0]) > 5000 and len(out[0][1]) > 20000
+
+
+def test_choose_runs_prefers_requested_then_nearest():
+    runs = [("normal_a0.20", 0.6, 1), ("eqbi_normal_a0.20", 0.6, 1), ("normal_a0.10", 0.55, 1),
+            ("eqbi_normal_a0.10", 0.55, 1), ("lognormal_a0.20", 0.6, 2)]
+    c = illustration.choose_runs(runs, "normal", 0.2, 0.6)
+    assert c["poly"] == ("normal_a0.20", 0.6, 1) and c["eqbi"] == ("eqbi_normal_a0.20", 0.6, 1)
+    assert c["notes"] == []
+    c = illustration.choose_runs(runs[2:], "normal", 0.2, 0.6)
+    assert c["poly"] == ("normal_a0.10", 0.55, 1) and "not in this tier" in c["notes"][0]
+    with pytest.raises(UserError, match="equivalent bidisperse"):
+        illustration.choose_runs(runs[-1:], "normal", 0.2, 0.6)

@@ -25,13 +25,13 @@ AXES = {"x": 0, "y": 1, "z": 2}
 
 def box_of(run: xr.Dataset) -> np.ndarray:
     """Box lengths (Lx, Ly, Lz) [<a>] from the run-file attributes (``box`` as three
-    numbers, or ``Lx``, ``Ly``, ``Lz``, or ``box_x``... )."""
+    numbers, or ``box_lx``, ``box_ly``, ``box_lz`` as ``polysusp simulate`` writes them)."""
     at = run.attrs
     if "box" in at:
         b = np.atleast_1d(np.asarray(at["box"], dtype=float))
         if b.size == 3:
             return b
-    for keys in (("Lx", "Ly", "Lz"), ("box_x", "box_y", "box_z"), ("lx", "ly", "lz")):
+    for keys in (("box_lx", "box_ly", "box_lz"), ("Lx", "Ly", "Lz")):
         if all(k in at for k in keys):
             return np.array([float(at[k]) for k in keys])
     raise UserError("run file has no box attributes (box or Lx, Ly, Lz); "
@@ -68,6 +68,37 @@ def slice_discs(x: np.ndarray, a: np.ndarray, box: np.ndarray, normal: str = "y"
             "axes": ("xyz"[u], "xyz"[v])}
 
 
+def choose_runs(runs, family: str = "normal", alpha: float = 0.2, phi: float = 0.6,
+                seed: int | None = None) -> dict:
+    """Pick the two runs of the figure from ``runs`` (tuples case, phi, seed of a campaign):
+    ``<family>_a<alpha>`` and ``eqbi_<family>_a<alpha>`` at ``phi`` and the same seed (the
+    smallest, unless ``seed``). When the tier lacks them, the nearest available pair (same
+    family first, then the other family; closest alpha, then phi) with a note. Returns
+    {poly: (case, phi, seed), eqbi: (...), labels, notes}; UserError if no pair exists."""
+    from .select import alpha_of, family_of, is_finite_size_repeat
+
+    have = {(str(c), round(float(p), 4), int(s)) for c, p, s in runs}
+    pairs = []
+    for c, p, s in have:
+        fam = family_of(c)
+        if fam not in ("normal", "lognormal") or is_finite_size_repeat(c):
+            continue
+        if (f"eqbi_{c}", p, s) in have and (seed is None or s == seed):
+            pairs.append((fam != family, abs(alpha_of(c) - alpha), abs(p - phi), s, c, p))
+    if not pairs:
+        raise UserError("the campaign has no polydisperse run with its equivalent bidisperse "
+                        "run at the same phi and seed; figure 1 needs one (campaign config)")
+    _, _, _, s, c, p = min(pairs)
+    fam = family_of(c)
+    notes = []
+    want = f"{family}_a{alpha:.2f}"
+    if c != want or abs(p - phi) > 1e-9:
+        notes.append(f"{want} at phi = {phi:g} not in this tier; shown: {c} at phi = {p:g}")
+    name = "log-normal" if fam == "lognormal" else "normal"
+    return {"poly": (c, p, s), "eqbi": (f"eqbi_{c}", p, s), "notes": notes,
+            "labels": (rf"{name}, $\alpha = {alpha_of(c):.2f}$", "equivalent bidisperse")}
+
+
 def _panel(run: xr.Dataset, snapshot: int, label: str) -> dict:
     for name in ("radius", "snapshot_x"):
         if name not in run.variables:
@@ -86,12 +117,13 @@ def _panel(run: xr.Dataset, snapshot: int, label: str) -> dict:
 
 
 def prepare(run_poly: xr.Dataset, run_eqbi: xr.Dataset, snapshot: int = -1,
-            labels=("normal", "equivalent bidisperse")) -> dict:
-    """Two slice panels and the shared colour range (min, max radius of both systems)."""
+            labels=("normal", "equivalent bidisperse"), notes=()) -> dict:
+    """Two slice panels and the shared colour range (min, max radius of both systems);
+    ``notes`` (e.g. from :func:`choose_runs`) are carried to the figure."""
     panels = [_panel(run_poly, snapshot, labels[0]), _panel(run_eqbi, snapshot, labels[1])]
     lo = min(float(p["all_radii"].min()) for p in panels)
     hi = max(float(p["all_radii"].max()) for p in panels)
-    return {"panels": panels, "vmin": lo, "vmax": hi, "notes": []}
+    return {"panels": panels, "vmin": lo, "vmax": hi, "notes": list(notes)}
 
 
 def plot(prepared: dict, out_pdf, out_png) -> None:
@@ -115,7 +147,7 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
         ax.minorticks_off()
         ax.set_xlabel(rf"${p['axes'][0]}/\langle a\rangle$")
         ax.set_ylabel(rf"${p['axes'][1]}/\langle a\rangle$")
-        ax.set_title(f"{'ab'[k]}) {p['label']}, N = {p['n']}", fontsize=8)
+        ax.set_title(f"{'ab'[k]}) {p['label']}, $N = {p['n']}$", fontsize=8)
     sm = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=axes, shrink=0.9, label=style.label("radius"))
     style.figure_note(fig, prepared["notes"])
@@ -129,7 +161,7 @@ def make(run_poly: str, run_eqbi: str, out_pdf: str, out_png: str, **options) ->
         pa = a[[v for v in keep if v in a.variables]].load()
         pb = b[[v for v in keep if v in b.variables]].load()
         pa.attrs, pb.attrs = dict(a.attrs), dict(b.attrs)
-    labels = options.pop("labels", None) or ("normal", "equivalent bidisperse")
+    labels = tuple(options.pop("labels", None) or ("normal", "equivalent bidisperse"))
     prepared = prepare(pa, pb, labels=labels, **options)
     plot(prepared, out_pdf, out_png)
     return prepared

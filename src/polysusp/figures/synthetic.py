@@ -232,7 +232,7 @@ def claims() -> pd.DataFrame:
 
 def run_file(case="normal_a0.20", n=300, phi=0.5, seed=0) -> xr.Dataset:
     """The part of a run file that the illustration reads: ``radius``, ``snapshot_x`` and
-    ``snapshot_strain``, with the box as attrs ``Lx``, ``Ly``, ``Lz``."""
+    ``snapshot_strain``, with the box as attrs ``box_lx``, ``box_ly``, ``box_lz``."""
     rng = np.random.default_rng(seed)
     a = _psd_radii(case, n, rng)
     L = (np.sum(4 / 3 * np.pi * a**3) / phi) ** (1 / 3)
@@ -247,5 +247,5 @@ def run_file(case="normal_a0.20", n=300, phi=0.5, seed=0) -> xr.Dataset:
         },
         coords={"xyz": ["x", "y", "z"]},
     )
-    ds.attrs = {"Lx": L, "Ly": L, "Lz": L, "phi": phi, "seed": seed, "case": case}
+    ds.attrs = {"box_lx": L, "box_ly": L, "box_lz": L, "phi": phi, "seed": seed, "case": case}
     return ds

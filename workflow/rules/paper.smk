@@ -1,0 +1,101 @@
+# The manuscript: generated snippets (numbers of the text), the phi_m table, and the PDF built
+# with latexmk from paper/paper.tex (README: TeX Live apt line). Logic: polysusp.figures.snippets
+# and polysusp.figures.latex.
+from polysusp.analysis.campaign import expand_campaign as _paper_expand_campaign
+
+PAPER = config["paper"]
+PAPER_SNIPPETS = [
+    f"results/paper/generated/{n}.tex" for n in ("parameters", "highlights", "scorecard")
+]
+PAPER_TABLES = [
+    "results/tables/table1.tex",
+    "results/tables/table2.tex",
+    "results/tables/phi_m.tex",
+    "results/tables/claims.tex",
+]
+
+
+def paper_summary():
+    """Tier, N, strain, seeds, phi and cases of the campaign, for the text (plain data)."""
+    from polysusp.figures.snippets import run_summary
+
+    summary = run_summary(_paper_expand_campaign(config), config)
+    summary["illustration"] = illustration_choice()["labels"][0]
+    return summary
+
+
+rule table_phi_m:
+    """Table of the Maron-Pierce phi_m of every fitted suspension (LaTeX tabular)."""
+    input:
+        fits=MARON_PIERCE,
+        src=FIG_SRC,
+    output:
+        tex="results/tables/phi_m.tex",
+    log:
+        "results/logs/paper/table_phi_m.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/table_phi_m.py"
+
+
+rule paper_snippets:
+    """LaTeX macros of every generated number of the manuscript."""
+    input:
+        rheology=RHEOLOGY,
+        fits=MARON_PIERCE,
+        claims="results/tables/claims.csv",
+        src=FIG_SRC,
+    output:
+        PAPER_SNIPPETS,
+    params:
+        summary=lambda w: paper_summary(),
+        outdir="results/paper/generated",
+    log:
+        "results/logs/paper/snippets.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/paper_snippets.py"
+
+
+rule paper:
+    """Manuscript PDF: paper/paper.tex with every figure, table and snippet (latexmk)."""
+    input:
+        tex=PAPER["tex"],
+        snippets=PAPER_SNIPPETS,
+        tables=PAPER_TABLES,
+        figures=[r.output.pdf for r in FIGURE_RULES]
+        + [rules.fig_psd_pdf.output.pdf, rules.fig_psd_hist.output.pdf],
+        src=FIG_SRC,
+    output:
+        pdf=ensure("results/paper/paper.pdf", non_empty=True),
+    params:
+        texinputs=[
+            "results/paper/generated",
+            "results/tables",
+            "results/figures",
+        ],
+        build_dir="results/paper/build",
+        check=" --check-captions" if PAPER["check_captions"] else "",
+    log:
+        "results/logs/paper/paper.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        "if ! command -v latexmk >/dev/null 2>&1; then "
+        "echo 'paper: latexmk not found; install TeX Live: apt-get install -y "
+        "--no-install-recommends latexmk texlive-latex-base texlive-latex-recommended "
+        "texlive-latex-extra poppler-utils' >&2; exit 1; fi; "
+        "python -m polysusp.figures.latex {input.tex} {output.pdf} "
+        "--build-dir {params.build_dir} --texinputs {params.texinputs}{params.check} "
+        "> {log} 2>&1 || {{ tail -n 1 {log} >&2; exit 1; }}"
+
+
+ALL_TARGETS.extend(rules.table_phi_m.output + rules.paper.output)

@@ -1,0 +1,8 @@
+"""Adapter: rule paper_snippets -> polysusp.figures.snippets.write_snippets."""
+from polysusp.figures.snippets import write_snippets
+
+smk = snakemake  # noqa: F821 (the snakemake object)
+with open(smk.log[0], "w") as log:
+    texts = write_snippets(dict(smk.params.summary), smk.input.rheology, smk.input.fits,
+                           smk.input.claims, smk.params.outdir)
+    print("wrote " + ", ".join(sorted(texts)), file=log)
