@@ -7,15 +7,16 @@ from polysusp.errors import UserError
 
 CFG = {
     "simulation": {"n_particles": 100, "strain": 3.0, "transient": 0.5, "seeds": [1, 2]},
-    "campaign": {"groups": {
-        "eta_vs_zeta": {"bidisperse": {"delta": [2, 4], "zeta": [0, 0.5, 0.65, 1]}, "phi": [0.6]},
-        "collapse": {"mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
-                     "phi": [0.5, 0.6]},
-        "poly": {"normal": {"alpha": [0.2]}, "lognormal": {"alpha": [0.3]}, "equivalent": True,
-                 "phi": [0.6]},
-        "finite_size": {"normal": {"alpha": [0.2]}, "phi": [0.6], "n_particles": 200,
-                        "seeds": [1]},
-    }},
+    "campaign": {"groups": [
+        {"name": "eta_vs_zeta", "bidisperse": {"delta": [2, 4], "zeta": [0, 0.5, 0.65, 1]},
+         "phi": [0.6]},
+        {"name": "collapse", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
+         "phi": [0.5, 0.6]},
+        {"name": "poly", "normal": {"alpha": [0.2]}, "lognormal": {"alpha": [0.3]},
+         "equivalent": True, "phi": [0.6]},
+        {"name": "finite_size", "normal": {"alpha": [0.2]}, "phi": [0.6], "n_particles": 200,
+         "seeds": [1]},
+    ]},
 }
 
 
@@ -55,12 +56,13 @@ def test_expand_dedups_mono_and_counts_jobs():
 
 
 def test_conflicting_groups_and_bad_phi_are_user_errors():
-    bad = {"simulation": CFG["simulation"], "campaign": {"groups": {
-        "a": {"mono": True, "phi": [0.6]}, "b": {"mono": True, "phi": [0.6], "strain": 9.0}}}}
+    bad = {"simulation": CFG["simulation"], "campaign": {"groups": [
+        {"name": "a", "mono": True, "phi": [0.6]},
+        {"name": "b", "mono": True, "phi": [0.6], "strain": 9.0}]}}
     with pytest.raises(UserError, match="different strain"):
         cp.expand_campaign(bad)
     with pytest.raises(UserError, match="two decimals"):
-        cp.expand_campaign({"campaign": {"groups": {"a": {"mono": True, "phi": [0.605]}}}})
+        cp.expand_campaign({"campaign": {"groups": [{"mono": True, "phi": [0.605]}]}})
     with pytest.raises(UserError, match="no campaign.groups"):
         cp.expand_campaign({})
 
@@ -81,3 +83,16 @@ def test_dataset_selections():
     pd = cp.dataset_runs(jobs, "pair_distribution", CFG)
     assert {j.case for j in pd} == {"bi_d2_z0.50", "bi_d2_z0.65"}
     assert len(cp.dataset_runs(jobs, "rheology", CFG)) == len(jobs)
+
+
+def test_radius_sources_and_model_args():
+    assert cp.radius_source("mono", 40) == {"args": "--mono --n 40"}
+    assert cp.radius_source("bi_d2_z0.65", 40)["args"] == "--bidisperse 2 0.65 --n 40"
+    # psd files carry _N<n> when N differs from psd.n_particles
+    assert cp.radius_source("normal_a0.20", 1000, 1000) == {"file": "results/psd/normal_a0.20.nc"}
+    assert cp.radius_source("eqbi_lognormal_a0.30", 40, 1000) == {
+        "file": "results/psd/eqbi_lognormal_a0.30_N40.nc"}
+    assert cp.radius_source("normal_a0.20_N2000", 2000, 1000) == {
+        "file": "results/psd/normal_a0.20_N2000.nc"}
+    args = cp.model_args({"mu": 0.2, "kn": None, "solver": "pcg"})
+    assert args == "--mu 0.2 --solver pcg"

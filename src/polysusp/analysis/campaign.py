@@ -2,14 +2,15 @@
 
 A config (the dict of ``config/*.yaml``) has a ``simulation`` section (defaults for every run:
 ``n_particles``, ``strain``, ``transient``, ``seeds``, ``sample_interval``, cost model) and a
-``campaign`` section whose ``groups`` each name the cases one figure needs and the volume
+``campaign`` section whose ``groups`` (a list, so that a tier file replaces it as a whole
+when Snakemake merges config files) each name the cases one figure needs and the volume
 fractions ``phi`` at which to run them::
 
     campaign:
       groups:
-        eta_vs_zeta: {bidisperse: {delta: [2, 3, 4], zeta: [0, 0.5, 1]}, phi: [0.6]}
-        poly:        {normal: {alpha: [0.1, 0.2]}, equivalent: true, phi: [0.56, 0.6]}
-        finite_size: {normal: {alpha: [0.2]}, phi: [0.6], n_particles: 2000}
+        - {name: eta_vs_zeta, bidisperse: {delta: [2, 3, 4], zeta: [0, 0.5, 1]}, phi: [0.6]}
+        - {name: poly, normal: {alpha: [0.1, 0.2]}, equivalent: true, phi: [0.56, 0.6]}
+        - {name: finite_size, normal: {alpha: [0.2]}, phi: [0.6], n_particles: 2000}
 
 A group may override ``n_particles``, ``strain``, ``transient`` and ``seeds``. The union of all
 groups, deduplicated, is the job list; each job is one run file
@@ -42,19 +43,27 @@ SIMULATION_DEFAULTS = {
     "n_particles": 1000,
     "strain": 30.0,
     "transient": 2.0,
-    "seeds": [1, 2],
     "sample_interval": 0.01,
-    "block_strain": 1.0,
+    "seeds": [1, 2],
+    "snapshots": 2,
     "threads": 1,
+    "checkpoint_every": 300.0,
+    "block_strain": 1.0,
+    "min_blocks": 4,
+    "model": {"mu": 0.2, "tc": 1.0e-3, "disp_max": 1.0e-3, "solver": "pcg"},
     "cost": {
         "overhead_s": 20.0,
-        "seconds_per_particle_step": 4.0e-6,
-        "steps_per_strain": 3000.0,
-        "safety": 3.0,
+        "seconds_per_particle_step": 5.0e-5,
+        "steps_per_strain": 5000.0,
+        "safety": 2.0,
         "mem_base_mb": 600.0,
         "mem_per_particle_mb": 0.3,
     },
 }
+
+#: regular expression of every case name (for Snakemake wildcard constraints)
+CASE_PATTERN = (r"(mono|bi_d\d+(\.\d+)?_z\d\.\d\d|(eqbi_)?(normal|lognormal)_a\d\.\d\d)"
+                r"(_N\d+)?")
 
 
 @dataclass(frozen=True)
@@ -153,19 +162,50 @@ def parse_case(case: str) -> dict:
 
 
 def simulation_settings(config: dict) -> dict:
-    """The ``simulation`` section with defaults filled in (cost dict merged key by key)."""
+    """The ``simulation`` section with defaults filled in (``cost``/``model`` merged by key)."""
     sim = dict(SIMULATION_DEFAULTS)
     user = dict(config.get("simulation") or {})
-    cost = dict(SIMULATION_DEFAULTS["cost"])
-    cost.update(user.pop("cost", None) or {})
+    for sub in ("cost", "model"):
+        merged = dict(SIMULATION_DEFAULTS[sub])
+        merged.update(user.pop(sub, None) or {})
+        sim[sub] = merged
     sim.update(user)
-    sim["cost"] = cost
     if sim["transient"] >= sim["strain"]:
         raise UserError(
             f"simulation.transient ({sim['transient']}) must be shorter than simulation.strain "
             f"({sim['strain']})"
         )
     return sim
+
+
+def radius_source(case: str, n_particles: int, psd_n: int = 1000) -> dict:
+    """How ``polysusp simulate`` gets the radii of a case.
+
+    mono -> ``{"args": "--mono --n N"}``; bidisperse -> ``--bidisperse DELTA ZETA --n N``;
+    polydisperse and equivalent cases -> ``{"file": "results/psd/<name>.nc"}`` where the psd
+    stage's name carries ``_N<n>`` when N differs from ``psd.n_particles`` (``psd_n``).
+    """
+    info = parse_case(case)
+    fam = info["family"]
+    if fam == "mono":
+        return {"args": f"--mono --n {int(n_particles)}"}
+    if fam == "bidisperse":
+        return {"args": f"--bidisperse {info['delta']:g} {info['zeta']:.2f} --n {int(n_particles)}"}
+    base = info["base"].removeprefix("eqbi_")
+    name = base if int(n_particles) == int(psd_n) else f"{base}_N{int(n_particles)}"
+    if fam.startswith("eqbi_"):
+        name = "eqbi_" + name
+    return {"file": f"results/psd/{name}.nc"}
+
+
+def model_args(model: dict) -> str:
+    """Command-line options of ``polysusp simulate`` for the ``simulation.model`` settings."""
+    out = []
+    for key in ("mu", "kn", "tc", "disp_max", "solver"):
+        val = model.get(key)
+        if val is not None:
+            out.append(f"--{key.replace('_', '-')} {val}")
+    return " ".join(out)
 
 
 def _group_cases(name: str, group: dict, n: int, default_n: int) -> list[str]:
@@ -201,12 +241,15 @@ def expand_campaign(config: dict) -> list[Job]:
     a config mistake (UserError); with identical settings it is simulated once.
     """
     sim = simulation_settings(config)
-    groups = (config.get("campaign") or {}).get("groups") or {}
+    groups = (config.get("campaign") or {}).get("groups") or []
     if not groups:
         raise UserError("config has no campaign.groups; name at least one group of cases")
+    if isinstance(groups, dict):  # mapping name -> group is accepted too
+        groups = [{"name": k, **v} for k, v in groups.items()]
     default_n = int(sim["n_particles"])
     jobs: dict[tuple, Job] = {}
-    for gname, group in groups.items():
+    for k, group in enumerate(groups):
+        gname = str(group.get("name", f"group {k}"))
         n = int(group.get("n_particles", default_n))
         strain = float(group.get("strain", sim["strain"]))
         transient = float(group.get("transient", sim["transient"]))

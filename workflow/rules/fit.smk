@@ -1,0 +1,56 @@
+# Fit stage: Maron-Pierce phi_m per case and the paper-statement checks.
+# Logic: polysusp.analysis.fitting, polysusp.analysis.claims.
+CLAIMS = config["campaign"].get("claims", {})
+
+
+rule fit_maron_pierce:
+    """Weighted Maron-Pierce fits per case (+ N2, Pi) and the collapse spread."""
+    input:
+        rheology="results/datasets/rheology.nc",
+        src=package_sources("analysis"),
+    output:
+        nc=ensure("results/fits/maron_pierce.nc", non_empty=True),
+        csv=ensure("results/fits/maron_pierce.csv", non_empty=True),
+    params:
+        min_points=config["campaign"].get("fit_min_points", 3),
+    log:
+        "results/logs/fit/maron_pierce.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fit_maron_pierce.py"
+
+
+rule claims_table:
+    """The paper's statements as numbers: results/tables/claims.csv and .tex."""
+    input:
+        rheology="results/datasets/rheology.nc",
+        fits="results/fits/maron_pierce.nc",
+        src=package_sources("analysis"),
+    output:
+        csv=ensure("results/tables/claims.csv", non_empty=True),
+        tex=ensure("results/tables/claims.tex", non_empty=True),
+    params:
+        phi=CLAIMS.get("phi", 0.6),
+        deltas=CLAIMS.get("deltas", [2, 3, 4]),
+        collapse_tolerance=CLAIMS.get("collapse_tolerance", 0.15),
+    log:
+        "results/logs/fit/claims.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/claims_table.py"
+
+
+ALL_TARGETS.extend(
+    [
+        "results/fits/maron_pierce.nc",
+        "results/fits/maron_pierce.csv",
+        "results/tables/claims.csv",
+        "results/tables/claims.tex",
+    ]
+)
