@@ -27,14 +27,13 @@ def config_error(config, schema):
     err = jsonschema.exceptions.best_match(validator.iter_errors(config))
     if err is None:
         return None
-    path = ".".join(str(p) for p in err.absolute_path)
+    path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path)
+    path = path.lstrip(".")
     if err.validator == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
         keys = ", ".join(f"{path}.{k}" if path else k for k in extra)
         return f"unknown config key {keys}; allowed here: {', '.join(allowed)}"
-    if err.validator == "required":
-        return f"config key {path or '<top level>'}: {err.message}"
     return f"config key {path or '<top level>'}: {err.message}"
 
 
@@ -93,6 +92,7 @@ def psd_sample_params(wildcards):
     """Arguments of polysusp.psd.sample_psd for the case named by the wildcard."""
     p = parse_case(wildcards.case, default_n=PSD["n_particles"])
     return {
+        "case": wildcards.case,
         "family": p["family"],
         "alpha": p["alpha"],
         "n": p["n"],
@@ -107,7 +107,13 @@ def psd_sample_params(wildcards):
 def psd_equivalent_params(wildcards):
     """Arguments of polysusp.psd.equivalent_case for the case named by the wildcard."""
     p = parse_case(wildcards.case, default_n=PSD["n_particles"])
-    return {"family": p["family"], "alpha": p["alpha"], "n": p["n"], "source": PSD["equivalent_from"]}
+    return {
+        "case": f"eqbi_{wildcards.case}",
+        "family": p["family"],
+        "alpha": p["alpha"],
+        "n": p["n"],
+        "source": PSD["equivalent_from"],
+    }
 
 
 def psd_table2_samples():

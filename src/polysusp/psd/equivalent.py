@@ -23,11 +23,12 @@ SOURCES = ("analytic", "sample")
 
 
 def equivalent_case(family: str, alpha: float, n: int, source: str = "analytic",
-                    psd: xr.Dataset | None = None) -> xr.Dataset:
+                    psd: xr.Dataset | None = None, case: str | None = None) -> xr.Dataset:
     """Dataset of the equivalent bidisperse system of ``(family, alpha)`` with ``n`` radii.
 
     ``psd`` (the sampled case, from :func:`sample_psd`) is required for ``source="sample"``
-    and recorded as ``source_case`` when given. Variable ``radius`` [<a>] on dim ``particle``.
+    and recorded as ``source_case`` when given; ``case`` is the recorded name (default: the
+    design name ``eqbi_<family>_a<alpha>[_N<n>]``). Variable ``radius`` [<a>] on dim ``particle``.
     """
     if source not in SOURCES:
         raise UserError(f"equivalent bidisperse source must be one of {', '.join(SOURCES)}, got {source!r}")
@@ -43,7 +44,7 @@ def equivalent_case(family: str, alpha: float, n: int, source: str = "analytic",
     n_large = int(np.count_nonzero(radius > radius.min()))
     mom = moments(radius)
     attrs = {
-        "case": case_name(family, dist.alpha, None if n == 1000 else n, equivalent=True),
+        "case": case or case_name(family, dist.alpha, None if n == 1000 else n, equivalent=True),
         "family": f"eqbi_{family}",
         "source_case": psd.attrs.get("case", "") if psd is not None else case_name(family, dist.alpha),
         "source": source,

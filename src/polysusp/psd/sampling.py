@@ -182,12 +182,13 @@ def _check_int(name: str, value, minimum: int) -> int:
 def sample_psd(family: str, alpha: float, n: int = N_PARTICLES, candidates: int = CANDIDATES,
                seed: int = 0, resolution: float = RESOLUTION,
                max_size_ratio: float = MAX_SIZE_RATIO,
-               max_truncated_mass: float = MAX_TRUNCATED_MASS) -> xr.Dataset:
+               max_truncated_mass: float = MAX_TRUNCATED_MASS, case: str | None = None) -> xr.Dataset:
     """Best of ``candidates`` samples of ``n`` radii (module docstring); an xarray Dataset.
 
     Variable ``radius`` [<a>] on dim ``particle`` (sorted as drawn), ``bin_edges`` [<a>] and
     ``hist_density``/``pdf_density`` [1/<a>] of the kept candidate on dim ``bin``; attributes
-    record the target and realised moments, seed, candidate index and fit error.
+    record the target and realised moments, seed, candidate index and fit error. ``case``
+    (the name recorded in the attributes) defaults to the design name of (family, alpha, n).
     """
     n = _check_int("number of particles n", n, 2)
     candidates = _check_int("number of candidates", candidates, 1)
@@ -210,7 +211,7 @@ def sample_psd(family: str, alpha: float, n: int = N_PARTICLES, candidates: int 
     dist = grid.dist
     lo_p, hi_p = PAPER_RANGE
     attrs = {
-        "case": case_name(family, dist.alpha, None if n == N_PARTICLES else n),
+        "case": case or case_name(family, dist.alpha, None if n == N_PARTICLES else n),
         "family": family,
         "n_particles": n,
         "alpha_target": dist.alpha,
