@@ -15,7 +15,7 @@ import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from polysusp.psd import sample_psd  # noqa: E402
+from polysusp.psd import sample_psd
 
 CASES = (("normal", 0.05), ("normal", 0.2), ("lognormal", 0.2), ("lognormal", 0.3))
 

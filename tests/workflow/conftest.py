@@ -43,7 +43,7 @@ def run_snakemake(tmp_path, config: dict, targets: list[str], extra_args: list[s
            "--directory", str(tmp_path), "--cores", str(cores), "--nocolor",
            *(extra_args or []), *targets, "--configfile",
            *([str(REPO / "config" / f"{base}.yaml")] if base else []), str(cfg)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900, check=False)
     if check and proc.returncode != 0:
         tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-40:])
         pytest.fail(f"snakemake failed ({proc.returncode}):\n{tail}")

@@ -30,7 +30,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 # fontTools warns about the (harmless) 1970 timestamps of matplotlib's bundled cm fonts when it
 # subsets them for the PDF; keep the logs quiet
