@@ -28,7 +28,7 @@ def bidisperse(delta: float, zeta: float, n: int) -> np.ndarray:
 
 
 def min_gap(x, a, L) -> float:
-    pi, pj = cell_list_pairs(x, a, L, L, L, 0.0, 0.0, 0.5, 2 * a.max() + 0.5)
+    pi, pj = cell_list_pairs(x, a, L, L, L, 0.0, 0.0, 0.5)
     d = x[pj] - x[pi]
     d -= L * np.round(d / L)
     s = a[pi] + a[pj]

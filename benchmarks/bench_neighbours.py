@@ -2,8 +2,8 @@
 
 Usage: python benchmarks/bench_neighbours.py [--repeat 50] [--init]
 
-At N = 250, 500, 1000, 2000 and phi = 0.58, monodisperse and bidisperse (delta = 2,
-zeta = 0.65 style: radii 1 and 2 with 65 % of the solid volume in the large ones), skin 0.3,
+At N = 250, 500, 1000, 2000 and phi = 0.58, monodisperse and bidisperse 1:2 and 1:4 with
+65 % of the solid volume in the large spheres (zeta = 0.65), skin 0.3,
 xi_max = 0.5, at a non-zero Lees-Edwards offset. Positions are uniform random (the pair
 search cost depends on the density, not on overlaps) unless --init is given, which uses
 polysusp.sim.initial.random_configuration. Compares with the O(N^2) search.
@@ -21,12 +21,14 @@ from polysusp.sim.neighbours import brute_force_pairs, candidate_pairs
 
 
 def radii(kind: str, n: int) -> np.ndarray:
+    """Monodisperse, or bidisperse 1:delta with a fraction zeta = 0.65 of the solid volume in
+    the large spheres (mean radius 1)."""
     if kind == "mono":
         return np.ones(n)
-    # bidisperse 1:2 with large-particle volume fraction zeta = 0.65 of the solids
-    zeta, delta = 0.65, 2.0
+    zeta, delta = 0.65, {"bi2": 2.0, "bi4": 4.0}[kind]
     n_l = round(n * zeta / (zeta + (1 - zeta) * delta**3))
-    return np.r_[np.ones(n - n_l), np.full(n_l, delta)]
+    a = np.r_[np.ones(n - n_l), np.full(n_l, delta)]
+    return a / a.mean()
 
 
 def timeit(fn, repeat: int) -> float:
@@ -36,7 +38,7 @@ def timeit(fn, repeat: int) -> float:
         t0 = time.perf_counter()
         fn()
         t.append(time.perf_counter() - t0)
-    return 1e3 * float(np.median(t))
+    return 1e3 * float(np.min(t))  # best of: the machine is shared
 
 
 def main() -> None:
@@ -45,9 +47,9 @@ def main() -> None:
     p.add_argument("--init", action="store_true", help="use random_configuration positions")
     args = p.parse_args()
     phi, skin = 0.58, 0.3
-    print(f"phi={phi} skin={skin} xi_max=0.5; median ms per build over {args.repeat} repeats")
+    print(f"phi={phi} skin={skin} xi_max=0.5; best-of-{args.repeat} ms per build")
     print(f"{'case':>6} {'N':>6} {'pairs':>8} {'pairs/N':>8} {'cell ms':>9} {'O(N^2) ms':>10}")
-    for kind in ("mono", "bi2"):
+    for kind in ("mono", "bi2", "bi4"):
         for n in (250, 500, 1000, 2000):
             a = radii(kind, n)
             if args.init:

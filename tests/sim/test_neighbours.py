@@ -12,6 +12,7 @@ from polysusp.sim.neighbours import (
     lub_range,
     max_lub_range,
     needs_rebuild,
+    particle_ranges,
 )
 
 
@@ -35,6 +36,10 @@ def _radii(rng, n, kind):
         return np.ones(n)
     if kind == "bi4":
         return np.where(rng.random(n) < 0.8, 0.5, 2.0)
+    if kind == "bi4few":  # a few large spheres: they scan wider stencils than the small ones
+        return np.where(rng.random(n) < 0.97, 0.5, 2.0)
+    if kind == "lognormal":
+        return np.exp(rng.normal(0.0, 0.4, n))
     return rng.uniform(0.5, 2.0, n)  # polydisperse, ratio up to 4
 
 
@@ -55,6 +60,17 @@ def test_max_lub_range_equals_pairwise_maximum():
     assert max_lub_range(np.array([1.0, 2.0, 1.0]), 0.5) == pytest.approx(3.5)  # not 2.5
 
 
+def test_particle_ranges_bound_every_pair_and_are_tight():
+    rng = np.random.default_rng(6)
+    for trial in range(20):
+        n = int(rng.integers(2, 30))
+        a = np.round(np.exp(rng.normal(0, 0.5, n)), 2)
+        rc = particle_ranges(a, 0.5, 0.3)
+        for i in range(n):
+            need = max(lub_range(a[i], a[j], 0.5) for j in range(n)) + 0.3  # self included
+            assert rc[i] == pytest.approx(need, rel=1e-14)
+
+
 def test_small_case_matches_plain_python():
     rng = np.random.default_rng(1)
     a = _radii(rng, 60, "poly")
@@ -65,10 +81,13 @@ def test_small_case_matches_plain_python():
     assert list(zip(pi.tolist(), pj.tolist())) == _python_reference(x, a, (L, L, L), s, 0.3)
 
 
-@pytest.mark.parametrize("kind", ["mono", "bi4", "poly"])
+KINDS = ["mono", "bi4", "bi4few", "poly", "lognormal"]
+
+
+@pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("phi", [0.05, 0.3, 0.58])
 def test_cell_list_equals_brute_force(kind, phi):
-    rng = np.random.default_rng([["mono", "bi4", "poly"].index(kind), int(phi * 100)])
+    rng = np.random.default_rng([KINDS.index(kind), int(phi * 100)])
     for trial in range(6):
         n = int(rng.integers(30, 400))
         a = _radii(rng, n, kind)
@@ -79,8 +98,9 @@ def test_cell_list_equals_brute_force(kind, phi):
         strain = [0.0, rng.uniform(0, 20), 0.5, 1.0 / 3.0][trial % 4]
         s = le_offset(strain, box[0], box[1])
         skin = float(rng.choice([0.0, 0.3, 0.5]))
-        pi, pj = candidate_pairs(x, a, box, s, skin)
-        bi, bj = brute_force_pairs(x, a, *box, s, 0.5, skin)
+        xi_max = 0.0 if trial == 5 else 0.5  # contact-only lists (initial configurations)
+        pi, pj = candidate_pairs(x, a, box, s, skin, lub_max_gap=xi_max)
+        bi, bj = brute_force_pairs(x, a, *box, s, xi_max, skin)
         order = np.lexsort((bj, bi))
         assert pi.dtype == np.int64 and pj.dtype == np.int64
         assert np.all(pi < pj)

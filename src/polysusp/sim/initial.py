@@ -102,7 +102,6 @@ def _fire(x, ar, L, tol, max_iter, skin):
     """
     n = x.shape[0]
     amin = ar.min()
-    width = 2.0 * ar.max() + skin
     dt_max = 0.5 * math.sqrt(2.0 * amin)
     dt = 0.1 * dt_max
     dmax = 0.05 * amin
@@ -112,7 +111,7 @@ def _fire(x, ar, L, tol, max_iter, skin):
     v = np.zeros((n, 3))
     f = np.empty((n, 3))
     disp = np.zeros((n, 3))
-    pi, pj = cell_list_pairs(x, ar, L, L, L, 0.0, 0.0, skin, width)
+    pi, pj = cell_list_pairs(x, ar, L, L, L, 0.0, 0.0, skin)
     worst = 0.0
     it = 0
     while it < max_iter:
@@ -170,7 +169,7 @@ def _fire(x, ar, L, tol, max_iter, skin):
             dmax_seen = max(dmax_seen, t2)
         _wrap_plain(x, L)
         if math.sqrt(dmax_seen) > 0.5 * skin:
-            pi, pj = cell_list_pairs(x, ar, L, L, L, 0.0, 0.0, skin, width)
+            pi, pj = cell_list_pairs(x, ar, L, L, L, 0.0, 0.0, skin)
             disp[:] = 0.0
         it += 1
     _u, worst = _forces(x, ar, L, pi, pj, f)
@@ -180,8 +179,7 @@ def _fire(x, ar, L, tol, max_iter, skin):
 @njit(cache=True)
 def max_relative_overlap(x, a, L):
     """Largest ``(a_i + a_j - r) / (a_i + a_j)`` over all pairs (0 if none overlap), plain PBC."""
-    width = 2.0 * a.max()
-    pi, pj = cell_list_pairs(x, a, L, L, L, 0.0, 0.0, 0.0, width)
+    pi, pj = cell_list_pairs(x, a, L, L, L, 0.0, 0.0, 0.0)
     f = np.empty((x.shape[0], 3))
     _u, worst = _forces(x, a, L, pi, pj, f)
     return worst

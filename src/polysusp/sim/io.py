@@ -56,7 +56,7 @@ def max_pair_overlap(x, a, box, s_le=0.0):
     Lx, Ly, Lz = (float(v) for v in box)
     if a.size < 2:
         return 0.0, -1, -1
-    pi, pj = cell_list_pairs(x, a, Lx, Ly, Lz, float(s_le), 0.0, 0.0, 2.0 * float(a.max()))
+    pi, pj = cell_list_pairs(x, a, Lx, Ly, Lz, float(s_le), 0.0, 0.0)
     if pi.size == 0:
         return 0.0, -1, -1
     d, _k = pair_separations(x, pi, pj, Lx, Ly, Lz, float(s_le))

@@ -9,11 +9,13 @@ Contract
   ``1/2 < a_i/a_j < 2``, else ``a_i + a_j + xi_max * min(a_i, a_j)`` (3.2).
 * ``max_lub_range(a, xi_max)``: ``max_{i<j} r_lub_ij`` over all pairs, O(N log N).
 * ``candidate_pairs(x, a, box, s_le, skin, lub_max_gap=0.5) -> (pi, pj)``: int64 arrays of every
-  pair ``i < j`` with minimum-image distance ``r < r_lub_ij + skin``, sorted by ``(i, j)``.
-  Cells of width ``>= max r_lub + skin``; rows touching the y boundary look at the x-cells of
-  the opposite row that cover their own x range shifted by ``-/+ s_LE`` (the 4-cell window of
-  9.2); a direction with fewer than 3 cells is one cell (x too when y is one cell), and the
-  O(N^2) loop is used when all are; the result equals the O(N^2) search exactly.
+  pair ``i < j`` with minimum-image distance ``r < r_lub_ij + skin``, sorted by ``(i, j)``;
+  the result equals the O(N^2) search (``brute_force_pairs``) exactly. O(N): each particle
+  scans the cells within its own range ``rc_i = max_j r_lub_ij + skin`` (so a few large
+  spheres do not force large cells on all), the cell width is chosen among quantiles of rc to
+  minimise the scanned volume, and rows across the y boundary scan the x cells covering the
+  particle's window shifted by -/+ s_LE (the window of model.md 9.2). Directions too short
+  for the stencil are scanned once in full; one cell in all directions -> the O(N^2) loop.
 * ``needs_rebuild(disp_since_build_max, strain_since_build, r_max, skin)``: Verlet criterion of
   9.3, ``gammadot (r_max + skin) dgamma + 2 max_i |int V_i dt| > skin`` (gammadot = 1).
 * ``brute_force_pairs(...)``: the O(N^2) reference with the same output (tests, tiny boxes).
@@ -116,33 +118,81 @@ def _cell_of(v, w, nc):
 
 
 @njit(cache=True)
-def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
+def particle_ranges(a, xi_max, skin):
+    """``rc_i = max_j r_lub(a_i, a_j) + skin`` [length] for every particle (upper bound: the
+    particle itself counts as a partner). For fixed a_i the maximum is at the largest
+    a_j < 2 a_i or at the largest radius (see ``max_lub_range``)."""
+    n = a.shape[0]
+    s = np.sort(a)
+    amax = s[n - 1]
+    rc = np.empty(n)
+    for i in range(n):
+        k = np.searchsorted(s, 2.0 * a[i]) - 1  # largest radius < 2 a_i (>= a_i itself)
+        r1 = lub_range(a[i], s[k], xi_max)
+        r2 = lub_range(a[i], amax, xi_max)
+        rc[i] = max(r1, r2) + skin
+    return rc
+
+
+@njit(cache=True)
+def _scan_volume(rc, w, Lx, Ly, Lz):
+    """Volume of the cells scanned for all particles with cells of width >= w."""
+    nx = max(1, int(np.floor(Lx / w)))
+    ny = max(1, int(np.floor(Ly / w)))
+    nz = max(1, int(np.floor(Lz / w)))
+    wx, wy, wz = Lx / nx, Ly / ny, Lz / nz
+    vol = 0.0
+    for i in range(rc.shape[0]):
+        cy = min(2 * int(np.ceil(rc[i] / wy)) + 1, ny)
+        cx = nx if cy == ny else min(2 * int(np.ceil(rc[i] / wx)) + 1 + 1, nx)
+        cz = min(2 * int(np.ceil(rc[i] / wz)) + 1, nz)
+        vol += cx * wx * cy * wy * cz * wz
+    return vol
+
+
+@njit(cache=True)
+def _choose_width(rc, Lx, Ly, Lz):
+    """Cell width among quantiles of rc (50, 75, 90, 100 %) with the least scanned volume."""
+    srt = np.sort(rc)
+    n = srt.shape[0]
+    best_w = srt[n - 1]
+    best = _scan_volume(rc, best_w, Lx, Ly, Lz)
+    for q in (0.5, 0.75, 0.9):
+        w = srt[min(n - 1, int(q * n))]
+        if w <= 0.0:
+            continue
+        v = _scan_volume(rc, w, Lx, Ly, Lz)
+        if v < 0.999 * best:
+            best = v
+            best_w = w
+    return best_w
+
+
+@njit(cache=True)
+def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin):
     """Cell-list search for all pairs i < j with ``r < r_lub_ij + skin``, sorted by (i, j).
 
-    ``width`` [length] >= max_ij r_lub_ij + skin is the minimum cell width. Positions must lie
-    in the primary box. Falls back to the O(N^2) loop when no direction has 3 cells.
+    Each particle scans the cells within its own range ``rc_i`` (``particle_ranges``), so a few
+    large spheres do not force large cells on everybody; a pair is taken by the partner of
+    larger range (ties: lower index). Rows across the y boundary are scanned over the x cells
+    covering the particle's window shifted by -/+ s_LE; a stencil that would wrap onto itself
+    covers its direction once (and the whole x row when it covers all y rows). Positions must
+    lie in the primary box.
     """
     n = x.shape[0]
-    nx = int(np.floor(Lx / width))
-    ny = int(np.floor(Ly / width))
-    nz = int(np.floor(Lz / width))
-    if nx < 3:
-        nx = 1
-    if ny < 3:
-        ny = 1
-    if nz < 3:
-        nz = 1
-    if ny == 1:
-        # one row in y: every pair may also meet through the sheared y image, whose x window
-        # is not a cell window of the unshifted row; scan whole x rows
-        nx = 1
-    if nx == 1 and ny == 1 and nz == 1:
+    if n < 2:
+        return np.empty(0, dtype=np.int64), np.empty(0, dtype=np.int64)
+    rc = particle_ranges(a, xi_max, skin)
+    width = _choose_width(rc, Lx, Ly, Lz)
+    nx = max(1, int(np.floor(Lx / width)))
+    ny = max(1, int(np.floor(Ly / width)))
+    nz = max(1, int(np.floor(Lz / width)))
+    if nx * ny * nz == 1:
         return brute_force_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin)
     wx = Lx / nx
     wy = Ly / ny
     wz = Lz / nz
     ncell = nx * ny * nz
-    w2 = width * width
     # counting sort of particles into cells: cell id = (ix * ny + iy) * nz + iz
     cid = np.empty(n, dtype=np.int64)
     cix = np.empty(n, dtype=np.int64)
@@ -167,27 +217,24 @@ def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
         c = cid[i]
         members[fill[c]] = i
         fill[c] += 1
-    # positions and radii in cell order, for contiguous reads in the inner loop
+    # positions, radii and ranges in cell order, for contiguous reads in the inner loop
     xs = np.empty((n, 3))
     as_ = np.empty(n)
+    rcs = np.empty(n)
     for p in range(n):
         j = members[p]
         xs[p, 0] = x[j, 0]
         xs[p, 1] = x[j, 1]
         xs[p, 2] = x[j, 2]
         as_[p] = a[j]
+        rcs[p] = rc[j]
 
-    # neighbour offsets per direction (a one-cell direction only has offset 0)
-    dzs = np.array([-1, 0, 1]) if nz >= 3 else np.array([0])
-    dxs = np.array([-1, 0, 1]) if nx >= 3 else np.array([0])
-    dys = np.array([-1, 0, 1]) if ny >= 3 else np.array([0])
     xcells = np.empty(nx, dtype=np.int64)
-
-    cap = max(16, 16 * n)
+    zcells = np.empty(nz, dtype=np.int64)
+    cap = max(16, 8 * n)
     buf_i = np.empty(cap, dtype=np.int64)
     buf_j = np.empty(cap, dtype=np.int64)
     m = 0
-    row = np.empty(64, dtype=np.int64)
     for i in range(n):
         ix = cix[i]
         iy = ciy[i]
@@ -196,63 +243,108 @@ def cell_list_pairs(x, a, Lx, Ly, Lz, s_le, xi_max, skin, width):
         xi1 = x[i, 1]
         xi2 = x[i, 2]
         ai = a[i]
-        nrow = 0
-        for oy in dys:
-            jy = iy + oy
+        rci = rc[i]
+        rc2 = rci * rci
+        my = int(np.ceil(rci / wy))
+        mx = int(np.ceil(rci / wx))
+        mz = int(np.ceil(rci / wz))
+        full_y = 2 * my + 1 >= ny
+        full_x = full_y or 2 * mx + 2 >= nx
+        if 2 * mz + 1 >= nz:
+            nzc = nz
+            for q in range(nz):
+                zcells[q] = q
+        else:
+            nzc = 2 * mz + 1
+            for q in range(nzc):
+                zcells[q] = (iz - mz + q) % nz
+        nyr = ny if full_y else 2 * my + 1
+        for qy in range(nyr):
             shift = 0.0  # x shift of the image row that holds the neighbours
-            if jy >= ny:
-                jy -= ny
-                shift = s_le  # top row sees the bottom row's +Ly image, displaced by +s_LE
-            elif jy < 0:
-                jy += ny
-                shift = -s_le
-            # x cells of row jy to scan
-            if shift == 0.0 or nx == 1:
-                nxc = dxs.shape[0]
-                for q in range(nxc):
-                    xcells[q] = (ix + dxs[q]) % nx
+            if full_y:
+                jy = qy
             else:
-                # image particles must have x in [(ix-1) wx, (ix+2) wx]; before shifting,
-                # that is the interval below minus `shift`.
-                lo = int(np.floor(((ix - 1) * wx - shift) / wx))
-                hi = int(np.floor(((ix + 2) * wx - shift) / wx))
-                cnt = hi - lo + 1
-                cnt = min(cnt, nx)
-                nxc = 0
-                for q in range(cnt):
-                    xcells[nxc] = (lo + q) % nx
-                    nxc += 1
-            for q in range(nxc):
-                jx = xcells[q]
-                for oz in dzs:
-                    jz = (iz + oz) % nz
-                    c = (jx * ny + jy) * nz + jz
+                jy = iy - my + qy
+                if jy >= ny:
+                    jy -= ny
+                    shift = s_le  # the +Ly image of the bottom rows, displaced by +s_LE
+                elif jy < 0:
+                    jy += ny
+                    shift = -s_le
+            if full_x:
+                nxc = nx
+                for q in range(nx):
+                    xcells[q] = q
+            elif shift == 0.0:
+                nxc = 2 * mx + 1
+                for q in range(nxc):
+                    xcells[q] = (ix - mx + q) % nx
+            else:
+                # image particles must have x in [(ix-mx) wx, (ix+mx+1) wx]; before the
+                # shift, that is the interval minus `shift`
+                lo = int(np.floor(((ix - mx) * wx - shift) / wx))
+                hi = int(np.floor(((ix + mx + 1) * wx - shift) / wx))
+                nxc = min(hi - lo + 1, nx)
+                for q in range(nxc):
+                    xcells[q] = (lo + q) % nx
+            for qx in range(nxc):
+                jx = xcells[qx]
+                for qz in range(nzc):
+                    c = (jx * ny + jy) * nz + zcells[qz]
                     for p in range(start[c], start[c + 1]):
+                        rcj = rcs[p]
+                        if rcj > rci:
+                            continue  # the partner with the larger range takes the pair
                         j = members[p]
-                        if j <= i:
+                        if rcj == rci and j <= i:
                             continue
                         dx, dy, dz, _k = min_image(
                             xs[p, 0] - xi0, xs[p, 1] - xi1, xs[p, 2] - xi2, Lx, Ly, Lz, s_le
                         )
                         r2 = dx * dx + dy * dy + dz * dz
-                        if r2 >= w2:
+                        if r2 >= rc2:
                             continue
-                        rc = lub_range(ai, as_[p], xi_max) + skin
-                        if r2 < rc * rc:
-                            if nrow >= row.shape[0]:
-                                row = _grow(row, nrow)
-                            row[nrow] = j
-                            nrow += 1
-        if nrow > 1:
-            row[:nrow].sort()
-        if m + nrow > buf_i.shape[0]:
-            buf_i = _grow(buf_i, m)
-            buf_j = _grow(buf_j, m)
-        for q in range(nrow):
-            buf_i[m] = i
-            buf_j[m] = row[q]
-            m += 1
-    return buf_i[:m].copy(), buf_j[:m].copy()
+                        rl = lub_range(ai, as_[p], xi_max) + skin
+                        if r2 < rl * rl:
+                            if m >= buf_i.shape[0]:
+                                buf_i = _grow(buf_i, m)
+                                buf_j = _grow(buf_j, m)
+                            if i < j:
+                                buf_i[m] = i
+                                buf_j[m] = j
+                            else:
+                                buf_i[m] = j
+                                buf_j[m] = i
+                            m += 1
+    return _sort_pairs(buf_i, buf_j, m, n)
+
+
+@njit(cache=True)
+def _sort_pairs(bi, bj, m, n):
+    """Pairs sorted by (i, j): counting sort on i, insertion sort of each (short) row."""
+    count = np.zeros(n + 1, dtype=np.int64)
+    for p in range(m):
+        count[bi[p] + 1] += 1
+    for i in range(n):
+        count[i + 1] += count[i]
+    pos = count[:-1].copy()
+    oi = np.empty(m, dtype=np.int64)
+    oj = np.empty(m, dtype=np.int64)
+    for p in range(m):
+        i = bi[p]
+        q = pos[i]
+        oi[q] = i
+        oj[q] = bj[p]
+        pos[i] += 1
+    for i in range(n):
+        for q in range(count[i] + 1, count[i + 1]):
+            v = oj[q]
+            r = q - 1
+            while r >= count[i] and oj[r] > v:
+                oj[r + 1] = oj[r]
+                r -= 1
+            oj[r + 1] = v
+    return oi, oj
 
 
 def candidate_pairs(x, a, box, s_le, skin, lub_max_gap: float = 0.5):
@@ -265,7 +357,4 @@ def candidate_pairs(x, a, box, s_le, skin, lub_max_gap: float = 0.5):
     x = np.ascontiguousarray(x, dtype=np.float64)
     a = np.ascontiguousarray(a, dtype=np.float64)
     Lx, Ly, Lz = (float(v) for v in box)
-    width = max_lub_range(a, lub_max_gap) + float(skin)
-    if width <= 0.0:
-        width = max(Lx, Ly, Lz)
-    return cell_list_pairs(x, a, Lx, Ly, Lz, float(s_le), float(lub_max_gap), float(skin), width)
+    return cell_list_pairs(x, a, Lx, Ly, Lz, float(s_le), float(lub_max_gap), float(skin))
