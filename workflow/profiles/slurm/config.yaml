@@ -1,0 +1,37 @@
+# SLURM execution of the polysusp workflow (Snakemake 9 workflow profile for
+# snakemake-executor-plugin-slurm; install it with  pip install 'polysusp[slurm]').
+#
+#   snakemake --workflow-profile workflow/profiles/slurm --configfile config/paper.yaml \
+#             --default-resources slurm_partition=<partition> slurm_account=<account>
+#
+# Partition and account are user settings: give them on the command line as above, or in a
+# user profile (~/.config/snakemake/<name>/config.yaml, used with --profile <name>).
+# This profile deliberately sets no `default-resources`: a workflow profile replaces the
+# whole `default-resources` key of every --profile, so any entry here would silently drop
+# the partition and account of a user profile. Every rule declares its own runtime and
+# mem_mb; simulate scales them with N, strain and the retry attempt
+# (polysusp.analysis.campaign.estimate_resources, simulation.cost in the config).
+# The file is named config.yaml (read by every Snakemake 9 release; profile.yaml only by
+# releases newer than 9.16). Command-line options replace the matching keys here.
+# Choice of one job per run (no grouping, no arrays): README "Running on a SLURM cluster".
+
+# submit jobs through sbatch and poll their state
+executor: slurm
+# jobs queued or running at the same time (one job = one run, or one aggregation)
+jobs: 200
+# a failed job (wall time or memory exceeded, node failure) is resubmitted twice; simulate
+# asks for `attempt` times its first runtime and mem_mb, and resumes from its checkpoint
+retries: 2
+# a job interrupted by a crash of the submitting Snakemake is redone (resuming likewise)
+rerun-incomplete: true
+# keep running the other independent runs of a campaign when one fails
+keep-going: true
+# shared cluster filesystems can take a while to show a file written on a compute node
+latency-wait: 60
+# a failed job prints its log file (results/logs/...) to the terminal
+show-failed-logs: true
+# print each job's command (the polysusp simulate call with all its options)
+printshellcmds: true
+# be kind to the scheduler: at most 10 sbatch calls per second, one status query per 10 s
+max-jobs-per-second: 10
+max-status-checks-per-second: 0.1
