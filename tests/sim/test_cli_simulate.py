@@ -14,6 +14,7 @@ import pytest
 import xarray as xr
 
 from polysusp.cli import main
+from polysusp.sim.stiffness import initial_stiffness as initial_kn
 
 DATA = Path("/work/shared/docs/data")
 STATIC = DATA / "static_check_N200_phi0.45_lfdem_axes.dat"
@@ -60,15 +61,20 @@ def test_static_check_from_lfdem_config(tmp_path, sd, eta):
             assert round(float(ds.Pi[0]), 6) == 0.115407
 
 
-def test_write_config_round_trip(tmp_path):
+def test_write_config_continues_the_run(tmp_path):
     pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
+    """The final configuration (with its Lees-Edwards offset) read back gives the same stress."""
     conf = tmp_path / "final.dat"
-    assert simulate("--init-config", STATIC, "--strain", 0, "--mu", 0, "--no-progress",
-                    "--write-config", conf, "-o", tmp_path / "a.nc") == 0
+    assert simulate("--mono", "--n", 40, "--phi", 0.5, "--strain", 0.1, "--mu", 0, "--seed", 3,
+                    "--no-progress", "--write-config", conf, "-o", tmp_path / "a.nc") == 0
+    head = conf.read_text().splitlines()[1].split()
+    assert float(head[-1]) > 0  # disp = LE offset after strain 0.1
     assert simulate("--init-config", conf, "--strain", 0, "--mu", 0, "--no-progress",
-                    "-o", tmp_path / "b.nc") == 0
+                    "--kn", initial_kn(0.5), "-o", tmp_path / "b.nc") == 0
     with xr.open_dataset(tmp_path / "a.nc") as a, xr.open_dataset(tmp_path / "b.nc") as b:
-        np.testing.assert_allclose(a.eta_r, b.eta_r, rtol=1e-5)
+        assert b.attrs["initial_strain"] == pytest.approx(0.1, abs=1e-9)
+        np.testing.assert_allclose(b.eta_r[0], a.eta_r[-1], rtol=1e-6)
+        np.testing.assert_allclose(b.N2[0], a.N2[-1], rtol=1e-5, atol=1e-6)
 
 
 def test_radius_sources(tmp_path):

@@ -90,38 +90,6 @@ def register(subparsers) -> None:
     p.set_defaults(func=main)
 
 
-def read_radii(path) -> np.ndarray:
-    """Radii from a psd-stage netCDF file (variable ``radius``) or a text file [a_ref]."""
-    path = Path(path)
-    if not path.is_file():
-        raise UserError(f"radius file {path} does not exist.")
-    with open(path, "rb") as fh:
-        head = fh.read(8)
-    if head[:3] == b"CDF" or head[:8] == b"\x89HDF\r\n\x1a\n":
-        import xarray as xr
-
-        try:
-            with xr.open_dataset(path) as ds:
-                if "radius" not in ds:
-                    raise UserError(f"radius file {path} has no variable 'radius'.")
-                a = np.asarray(ds["radius"].values, dtype=np.float64).ravel()
-        except (OSError, ValueError) as exc:
-            raise UserError(f"cannot read radius file {path}: {exc}") from exc
-    else:
-        try:
-            a = np.loadtxt(path, dtype=np.float64, comments="#", ndmin=1)
-        except ValueError as exc:
-            raise UserError(f"radius file {path} is not one number per line: {exc}") from exc
-        if a.ndim != 1:
-            raise UserError(f"radius file {path} must hold one radius per line (found {a.shape[1]} columns).")
-    if a.size < 2:
-        raise UserError(f"radius file {path} holds {a.size} radii; a run needs at least 2.")
-    if not np.all(np.isfinite(a)) or not np.all(a > 0):
-        bad = int(np.flatnonzero(~(np.isfinite(a) & (a > 0)))[0])
-        raise UserError(f"radius file {path}: radius #{bad} is {a[bad]}; all radii must be positive.")
-    return a
-
-
 def _radius_set(args) -> tuple[np.ndarray, float, dict]:
     """(radii, phi, metadata) from the radius options."""
     sources = [name for name, given in (("--radii", args.radii is not None),
@@ -136,7 +104,9 @@ def _radius_set(args) -> tuple[np.ndarray, float, dict]:
         raise UserError(f"--n must be at least 2 (got {args.n}).")
     meta: dict = {}
     if args.radii is not None:
-        a = read_radii(args.radii)
+        from .io import read_radius_file
+
+        a = read_radius_file(args.radii)
         if args.n is not None and args.n != a.size:
             raise UserError(f"--n {args.n} disagrees with the {a.size} radii in {args.radii}; "
                             f"drop --n or use a matching radius file.")
@@ -158,7 +128,7 @@ def _radius_set(args) -> tuple[np.ndarray, float, dict]:
 
 
 def _init_config(args):
-    """(radii, phi, x, box, metadata) from --init-config."""
+    """(radii, phi, x, box, strain0, metadata) from --init-config."""
     path = Path(args.init_config)
     if not path.is_file():
         raise UserError(f"configuration file {path} does not exist.")
@@ -174,7 +144,9 @@ def _init_config(args):
               file=sys.stderr)
     meta = {"radius_source": f"config:{path.name}", "family": "config",
             "init_config": path.name}
-    return np.asarray(a, dtype=np.float64), phi, np.asarray(x, dtype=np.float64), tuple(box), meta
+    box = tuple(float(b) for b in box)
+    strain0 = (float(conf.get("disp", 0.0)) % box[0]) / box[1]  # LE offset = strain0 * Ly
+    return np.asarray(a, dtype=np.float64), phi, np.asarray(x, dtype=np.float64), box, strain0, meta
 
 
 def build_spec(args):
@@ -184,8 +156,9 @@ def build_spec(args):
     from .stiffness import initial_stiffness
 
     x = box = None
+    strain0 = 0.0
     if args.init_config:
-        a, phi, x, box, meta = _init_config(args)
+        a, phi, x, box, strain0, meta = _init_config(args)
     else:
         a, phi, meta = _radius_set(args)
     if not (0.0 < phi < 0.74):
@@ -210,7 +183,8 @@ def build_spec(args):
     return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
                    transient=transient, sample_interval=args.sample_interval, x=x, box=box,
                    snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,
-                   write_config=args.write_config, metadata=meta, tune_kn=tune)
+                   write_config=args.write_config, metadata=meta, tune_kn=tune,
+                   strain0=strain0)
 
 
 def _set_threads(n):

@@ -10,6 +10,7 @@ left (tqdm's estimate). When ``stream`` is not a TTY one line is printed each ti
 from __future__ import annotations
 
 import math
+import os
 import sys
 import time
 
@@ -44,8 +45,13 @@ class Progress:
         if isatty:
             from tqdm import tqdm
 
+            try:  # a pseudo-terminal may report 0 columns; tqdm then draws nothing
+                cols = os.get_terminal_size(self.stream.fileno()).columns
+            except (OSError, AttributeError, ValueError):
+                cols = 0
             self._bar = tqdm(total=self.total, initial=self._s0, unit="strain", file=self.stream,
-                             desc=label, dynamic_ncols=True, mininterval=0.5,
+                             desc=label, dynamic_ncols=cols > 0, ncols=None if cols > 0 else 100,
+                             mininterval=0.5,
                              bar_format="{desc}: {percentage:3.0f}%|{bar}| strain {n:.3f}/{total:g}"
                                         " [{elapsed}<{remaining}{postfix}]")
         else:

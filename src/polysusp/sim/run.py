@@ -32,7 +32,6 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import math
-import os
 import signal
 import sys
 import threading
@@ -67,7 +66,9 @@ class RunSpec:
     metadata: extra attributes for the run file (radius source, delta, zeta, ...);
     tune_kn: raise kn (and kt in proportion) during the transient with
     :class:`polysusp.sim.stiffness.StiffnessTuner` so that the sampled maximum overlap stays
-    below ``overlap_target``; kn is fixed after the transient (time series ``kn``).
+    below ``overlap_target``; kn is fixed after the transient (time series ``kn``);
+    strain0: accumulated strain of the given configuration (its Lees-Edwards offset is
+    ``strain0 * Ly mod Lx``); the run's strains (samples, transient) count from it.
     """
 
     a: np.ndarray
@@ -87,6 +88,7 @@ class RunSpec:
     metadata: dict = field(default_factory=dict)
     tune_kn: bool = False
     overlap_target: float = 0.03
+    strain0: float = 0.0
 
     def __post_init__(self):
         a = np.ascontiguousarray(self.a, dtype=np.float64)
@@ -141,7 +143,7 @@ class RunSpec:
         return 0.0 if self.strain == 0 else float(self.transient)
 
     def nominal_strain(self, k: int) -> float:
-        """Strain of sample ``k`` (exactly ``strain`` for the last one)."""
+        """Run strain of sample ``k`` (exactly ``strain`` for the last one)."""
         return float(self.strain) if k == self.n_intervals else k * float(self.sample_interval)
 
     def snapshot_indices(self) -> list[int]:
@@ -161,6 +163,7 @@ class RunSpec:
             "run_strain": float(self.strain), "transient": self.effective_transient,
             "sample_interval": float(self.sample_interval),
             "initial_configuration": "given" if self.x is not None else "random (sim.initial)",
+            "initial_strain": float(self.strain0),
             "kn_tuned": bool(self.tune_kn),
             "overlap_target": float(self.overlap_target) if self.tune_kn else math.nan,
         }
@@ -180,7 +183,7 @@ class RunSpec:
         h.update(repr((float(self.phi), float(self.strain), int(self.seed), float(self.transient),
                        float(self.sample_interval), int(self.snapshots), self.pair_r_max,
                        float(self.pair_bin), bool(self.tune_kn),
-                       float(self.overlap_target))).encode())
+                       float(self.overlap_target), float(self.strain0))).encode())
         return h.hexdigest()
 
 
@@ -255,7 +258,7 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
     acc.series["dt"][k] = acc.last_dt
     acc.series["n_steps"][k] = float(engine.n_steps)
     acc.series["kn"][k] = float(getattr(engine.params, "kn", math.nan))
-    acc.strain[k] = float(engine.strain)
+    acc.strain[k] = float(engine.strain) - spec.strain0
     if not math.isfinite(acc.series["eta_r"][k]):
         raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
                               f"{engine.strain:.6g}, step {engine.n_steps}; lower --disp-max or "
@@ -268,7 +271,7 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
     if k in acc.snap_idx:
         j = acc.snap_idx.index(k)
         acc.snap_x[j] = np.asarray(engine.x, dtype=np.float64)
-        acc.snap_strain[j] = float(engine.strain)
+        acc.snap_strain[j] = float(engine.strain) - spec.strain0
     acc.k_next = k + 1
     if acc.tuner is not None:
         kn = float(engine.params.kn)
@@ -315,13 +318,13 @@ def _resume_params(spec: RunSpec, payload: dict):
 
 
 def _write_final_config(spec: RunSpec, engine, path):
+    """The final configuration in LF_DEM format (its ``disp`` is the Lees-Edwards offset)."""
     from . import io as sim_io
 
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    sim_io.write_lfdem_config(tmp, np.asarray(engine.x), np.asarray(engine.a), tuple(engine.box),
-                              phi=spec.phi)
-    os.replace(tmp, path)
+    a, box = np.asarray(engine.a), tuple(float(b) for b in engine.box)
+    phi = float(np.sum(4.0 / 3.0 * math.pi * a**3) / np.prod(box))
+    sim_io.write_lfdem_config(path, np.asarray(engine.x), a, box, phi,
+                              disp=float(getattr(engine, "s_le", 0.0)))
 
 
 def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool = False,
@@ -353,12 +356,13 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
             print(f"simulate: no usable checkpoint {ckpt}; starting from the beginning",
                   file=stream, flush=True)
         x0, box = _initial_state(spec)
-        engine = engine_cls(x0, spec.a, box, spec.params, strain=0.0)
+        engine = engine_cls(x0, spec.a, box, spec.params, strain=spec.strain0)
         acc = _Accumulators(spec, box)
 
     n_last = spec.n_intervals
     tol = 1e-9 * spec.sample_interval
-    bar = Progress(spec.strain, start_strain=float(engine.strain), enabled=progress, stream=stream)
+    bar = Progress(spec.strain, start_strain=float(engine.strain) - spec.strain0, enabled=progress,
+                   stream=stream)
     eta_now = acc.series["eta_r"][acc.k_next - 1] if acc.k_next > 0 else math.nan
     last_ckpt = time.monotonic()
     t_start = time.monotonic()
@@ -366,7 +370,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     try:
         with _TermFlag() as term:
             while acc.k_next <= n_last:
-                target = spec.nominal_strain(acc.k_next)
+                target = spec.strain0 + spec.nominal_strain(acc.k_next)
                 room = target - float(engine.strain)
                 if room <= tol:
                     eta_now = _take_sample(spec, engine, acc).eta_r
@@ -381,7 +385,8 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                                               f"step {engine.n_steps}: the run cannot advance.")
                     if dt < room * (1.0 - 1e-12):  # not shortened to hit the sample strain
                         acc.last_dt = dt
-                    bar.update(float(engine.strain), float(eta_now), int(engine.n_steps))
+                    bar.update(float(engine.strain) - spec.strain0, float(eta_now),
+                               int(engine.n_steps))
                 now = time.monotonic()
                 if term.set or now - last_ckpt >= spec.checkpoint_every:
                     write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
