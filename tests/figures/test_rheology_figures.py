@@ -97,3 +97,11 @@ def test_poly_rheology_without_polydisperse_says_so(rheology):
     p = poly_rheology.prepare(bi_only)
     assert any("no normal runs" in n for n in p["notes"])
     assert any("no lognormal runs" in n for n in p["notes"])
+
+
+def test_bidisperse_rheology_falls_back_to_available_delta(rheology):
+    only2 = rheology.sel(case=[c for c in rheology["case"].values
+                               if not c.startswith(("bi_d3", "bi_d4"))])
+    p = bidisperse_rheology.prepare(only2, delta=3)
+    assert p["delta"] == 2.0 and any("shown: delta = 2" in n for n in p["notes"])
+    assert all(c.startswith("bi_d2") or c == "mono" for c in p["panels"]["eta_r"][0.6]["case"])

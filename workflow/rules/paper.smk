@@ -4,6 +4,8 @@
 from polysusp.analysis.campaign import expand_campaign as _paper_expand_campaign
 
 PAPER = config["paper"]
+# the manuscript source lives in the repository, also when running with --directory elsewhere
+PAPER_TEX = str(REPO / PAPER["tex"]) if not Path(PAPER["tex"]).is_absolute() else PAPER["tex"]
 PAPER_SNIPPETS = [
     f"results/paper/generated/{n}.tex" for n in ("parameters", "highlights", "scorecard")
 ]
@@ -66,7 +68,7 @@ rule paper_snippets:
 rule paper:
     """Manuscript PDF: paper/paper.tex with every figure, table and snippet (latexmk)."""
     input:
-        tex=PAPER["tex"],
+        tex=PAPER_TEX,
         snippets=PAPER_SNIPPETS,
         tables=PAPER_TABLES,
         figures=[r.output.pdf for r in FIGURE_RULES]

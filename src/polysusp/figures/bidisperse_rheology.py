@@ -2,7 +2,8 @@
 
 Input: ``rheology.nc``. One size ratio (default delta = 3), one curve per simulated phi
 (default: every phi the tier has at or above ``phi_min``), four panels a)-d). The
-monodisperse case closes each curve at zeta = 0 and 1. Error bars: ``<q>_err``.
+monodisperse case closes each curve at zeta = 0 and 1. Error bars: ``<q>_err``. A tier
+without that delta shows its most frequent delta instead, with a note.
 """
 
 from __future__ import annotations
@@ -19,6 +20,13 @@ def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 
     for q in select.QUANTITIES:
         select.require(rheology, (q, f"{q}_err"), "rheology dataset")
     notes: list[str] = []
+    t = select.case_table(rheology)
+    deltas = t["delta"][(t["family"] == "bidisperse") & np.isfinite(t["delta"])]
+    if deltas.size and not np.any(np.isclose(deltas, delta)):
+        values, counts = np.unique(deltas, return_counts=True)
+        notes.append(f"no delta = {delta:g} runs in this tier; shown: delta = "
+                     f"{values[np.argmax(counts)]:g}")
+        delta = float(values[np.argmax(counts)])
     all_phi = np.asarray(rheology["phi"].values, dtype=float)
     if phis is None:
         phis = [p for p in all_phi if p >= phi_min - 1e-9]

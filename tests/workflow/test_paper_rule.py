@@ -1,0 +1,76 @@
+"""Rule-level test of paper.smk: the manuscript is built with latexmk from synthetic datasets,
+the claims table of polysusp.analysis, stand-in figure files and the smoke-tier campaign; the
+PDF must contain every caption (pdftotext) and the LaTeX log no undefined reference or
+missing file. Skipped when TeX Live is not installed (README: the apt line)."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from polysusp.analysis.claims import claims_table, write_claims  # noqa: E402
+from polysusp.figures import latex  # noqa: E402
+
+from .conftest import REPO, TINY_PSD, run_snakemake  # noqa: E402
+from .test_figure_rules import FIGURES, place_datasets  # noqa: E402
+
+pytestmark = [pytest.mark.workflow,
+              pytest.mark.skipif(shutil.which("latexmk") is None or
+                                 shutil.which("pdftotext") is None,
+                                 reason="TeX Live (latexmk) or poppler-utils not installed")]
+
+RULES = ["paper", "paper_snippets", "table_phi_m", "table1", "table2", "psd_sample"]
+CONFIG = {"tier": "smoke", "psd": TINY_PSD}
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("paper_stage")
+    rheo = place_datasets(tmp)
+    tables = tmp / "results" / "tables"
+    with xr.open_dataset(tmp / "results" / "fits" / "maron_pierce.nc") as fits:
+        rows = claims_table(rheo, fits.load())
+    write_claims(rows, str(tables / "claims.csv"), str(tables / "claims.tex"))
+    fig_dir = tmp / "results" / "figures"
+    fig_dir.mkdir(parents=True)
+    fig, ax = plt.subplots(figsize=(2, 1.5))
+    ax.plot([0, 1], [0, 1])
+    for name in FIGURES + ["psd_pdf", "psd_hist"]:  # stand-ins: the figures have own tests
+        fig.savefig(fig_dir / f"{name}.pdf")
+        fig.savefig(fig_dir / f"{name}.png")
+    plt.close(fig)
+    run_snakemake(tmp, CONFIG, ["paper"], extra_args=["--allowed-rules", *RULES, "--nocolor"])
+    return tmp
+
+
+def test_pdf_has_every_caption(workdir):
+    pdf = workdir / "results" / "paper" / "paper.pdf"
+    assert pdf.read_bytes().startswith(b"%PDF-")
+    assert latex.missing_captions(REPO / "paper" / "paper.tex", pdf) == []
+    text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True).stdout
+    assert "Reproduction scorecard" in text
+
+
+def test_log_is_clean(workdir):
+    log = (workdir / "results" / "paper" / "build" / "paper.log").read_text(errors="replace")
+    assert latex.log_problems(log) == []
+    assert "undefined" not in log.lower().replace("undefined references", "")
+
+
+def test_numbers_come_from_the_campaign(workdir):
+    params = (workdir / "results" / "paper" / "generated" / "parameters.tex").read_text()
+    assert re.search(r"\\newcommand\{\\Tier\}\{smoke\}", params)
+    assert re.search(r"\\newcommand\{\\NParticles\}\{40 and 80\}", params)
+    assert re.search(r"\\newcommand\{\\Mu\}\{0\.2\}", params)
+    score = (workdir / "results" / "paper" / "generated" / "scorecard.tex").read_text()
+    n = int(re.search(r"\\ClaimsTotal\}\{(\d+)\}", score).group(1))
+    assert n == len((workdir / "results" / "tables" / "claims.csv").read_text()
+                    .strip().splitlines()) - 1
