@@ -283,12 +283,15 @@ def test_corrupt_checkpoint_is_ignored_with_warning(tmp_path):
     assert ref.read_bytes() == out.read_bytes()
 
 
-def test_checkpoint_of_other_run_is_refused(tmp_path):
+def test_checkpoint_of_other_run_is_ignored(tmp_path):
+    """A checkpoint left by a run with other inputs (e.g. changed options) is not used."""
     out = tmp_path / "r.nc"
     with pytest.raises(Crash):
         run(fake_spec(checkpoint_every=1e-9), out, engine_cls=crashing(30))
-    with pytest.raises(UserError, match="different inputs"):
-        run(fake_spec(seed=5), out, resume=True)
+    other = fake_spec(sample_interval=0.02)
+    with pytest.warns(CheckpointWarning, match="different inputs"):
+        run(other, out, resume=True)
+    assert out.read_bytes() == run(other, tmp_path / "ref.nc").read_bytes()
 
 
 def test_simulation_error_leaves_no_result_and_keeps_checkpoint(tmp_path):

@@ -17,8 +17,8 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
   limit) the full state is written atomically to the checkpoint (:mod:`.checkpoint`): the
   engine state, the sample accumulators and counters. The driver draws no random numbers
   (the random initial configuration is regenerated from the seed only when starting afresh).
-  ``resume=True`` continues from a valid checkpoint (none, or a corrupt one: start afresh with a
-  warning), and the run file then equals that of an uninterrupted run bit for bit, provided the
+  ``resume=True`` continues from a valid checkpoint (none, a corrupt one or one written for
+  other inputs: start afresh, with a warning for the latter two), and the run file then equals that of an uninterrupted run bit for bit, provided the
   engine's ``from_state`` restores its state exactly.
 * A :class:`~polysusp.errors.SimulationError` (NaN, runaway overlap, solver failure) ends the
   run: no run file is written and the last checkpoint is kept. After a successful run the
@@ -36,13 +36,14 @@ import signal
 import sys
 import threading
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import SimulationError, UserError
-from .checkpoint import read_checkpoint, write_checkpoint
+from .checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
 from .output import SERIES, build_run_dataset, tensor_components, write_run_file
 from .pairhist import PairHistogram
 from .progress import Progress
@@ -343,8 +344,10 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
 
     payload = read_checkpoint(ckpt) if resume else None
     if payload is not None and payload.get("fingerprint") != spec.fingerprint():
-        raise UserError(f"checkpoint {ckpt} belongs to a run with different inputs; delete it or "
-                        f"run without --resume.")
+        warnings.warn(f"ignoring checkpoint {ckpt}: it belongs to a run with different inputs "
+                      f"(options or radii changed); the run starts from the beginning",
+                      CheckpointWarning, stacklevel=2)
+        payload = None
     if payload is not None:
         engine = engine_cls.from_state(payload["engine"], _resume_params(spec, payload))
         acc = _Accumulators(spec, tuple(engine.box))
