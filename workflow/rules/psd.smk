@@ -1,5 +1,8 @@
 # Size-distribution stage: sampled polydisperse cases, their equivalent bidisperse radius
-# sets, and the two size-distribution figures of the paper. Logic: polysusp.psd, polysusp.figures.
+# sets, and the two size-distribution figures of the paper (figures 6 and 8).
+# Logic: polysusp.psd, polysusp.figures.psd_pdf / psd_hist.
+# `snakemake --lint` asks for a conda env per rule; kept on purpose: no conda channel is
+# reachable here and the supported install is pip (README), see ../shared/docs/house.md.
 
 
 wildcard_constraints:
@@ -48,8 +51,13 @@ rule fig_psd_pdf:
     input:
         src=package_sources("psd", "figures/style", "figures/psd_pdf"),
     output:
-        pdf="results/figures/psd_pdf.pdf",
-        png="results/figures/psd_pdf.png",
+        pdf=ensure("results/figures/psd_pdf.pdf", non_empty=True),
+        png=report(
+            ensure("results/figures/psd_pdf.png", non_empty=True),
+            caption="../report/fig_psd_pdf.rst",
+            category="Figures",
+            labels={"figure": "6"},
+        ),
     params:
         alphas=lambda w: {f: list(PSD["pdf_alphas"].get(f, [])) for f in FAMILIES},
     log:
@@ -71,8 +79,13 @@ rule fig_psd_hist:
         eqbi_lognormal=f"results/psd/eqbi_{case_name('lognormal', PSD['hist_alpha'])}.nc",
         src=package_sources("psd", "figures/style", "figures/psd_hist"),
     output:
-        pdf="results/figures/psd_hist.pdf",
-        png="results/figures/psd_hist.png",
+        pdf=ensure("results/figures/psd_hist.pdf", non_empty=True),
+        png=report(
+            ensure("results/figures/psd_hist.png", non_empty=True),
+            caption="../report/fig_psd_hist.rst",
+            category="Figures",
+            labels={"figure": "8"},
+        ),
     log:
         "results/logs/figures/psd_hist.log",
     threads: 1

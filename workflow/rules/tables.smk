@@ -1,5 +1,6 @@
 # Tables of the paper. Table 1: distribution parameters; Table 2: alpha, S and the equivalent
 # bidisperse delta, zeta of each distribution (analytic, and of the sampled cases).
+# Logic: polysusp.psd.tables. (The conda lint is kept on purpose, see psd.smk.)
 
 
 rule table1:
@@ -7,7 +8,7 @@ rule table1:
     input:
         src=package_sources("psd"),
     output:
-        tex="results/tables/table1.tex",
+        tex=ensure("results/tables/table1.tex", non_empty=True),
     params:
         alphas=PSD["table_alphas"],
     log:
@@ -26,8 +27,8 @@ rule table2:
         samples=list(psd_table2_samples().values()),
         src=package_sources("psd"),
     output:
-        csv="results/tables/table2.csv",
-        tex="results/tables/table2.tex",
+        csv=ensure("results/tables/table2.csv", non_empty=True),
+        tex=ensure("results/tables/table2.tex", non_empty=True),
     params:
         alphas=PSD["table_alphas"],
     log:
