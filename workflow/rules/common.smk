@@ -27,7 +27,9 @@ def config_error(config, schema):
     err = jsonschema.exceptions.best_match(validator.iter_errors(config))
     if err is None:
         return None
-    path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path)
+    path = "".join(
+        f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path
+    )
     path = path.lstrip(".")
     if err.validator == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))

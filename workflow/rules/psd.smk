@@ -15,14 +15,14 @@ rule psd_sample:
         src=package_sources("psd"),
     output:
         ensure("results/psd/{case}.nc", non_empty=True),
-    params:
-        kwargs=psd_sample_params,
     log:
         "results/logs/psd/{case}.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        kwargs=psd_sample_params,
     script:
         "../scripts/psd_sample.py"
 
@@ -34,14 +34,14 @@ rule psd_equivalent:
         src=package_sources("psd"),
     output:
         ensure("results/psd/eqbi_{case}.nc", non_empty=True),
-    params:
-        kwargs=psd_equivalent_params,
     log:
         "results/logs/psd/eqbi_{case}.log",
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        kwargs=psd_equivalent_params,
     script:
         "../scripts/psd_equivalent.py"
 
@@ -58,14 +58,14 @@ rule fig_psd_pdf:
             category="Figures",
             labels={"figure": "6"},
         ),
-    params:
-        alphas=lambda w: {f: list(PSD["pdf_alphas"].get(f, [])) for f in FAMILIES},
     log:
         "results/logs/figures/psd_pdf.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        alphas=lambda w: {f: list(PSD["pdf_alphas"].get(f, [])) for f in FAMILIES},
     script:
         "../scripts/fig_psd_pdf.py"
 

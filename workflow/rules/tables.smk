@@ -9,14 +9,14 @@ rule table1:
         src=package_sources("psd"),
     output:
         tex=ensure("results/tables/table1.tex", non_empty=True),
-    params:
-        alphas=PSD["table_alphas"],
     log:
         "results/logs/tables/table1.log",
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        alphas=PSD["table_alphas"],
     script:
         "../scripts/table1.py"
 
@@ -29,14 +29,14 @@ rule table2:
     output:
         csv=ensure("results/tables/table2.csv", non_empty=True),
         tex=ensure("results/tables/table2.tex", non_empty=True),
-    params:
-        alphas=PSD["table_alphas"],
     log:
         "results/logs/tables/table2.log",
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        alphas=PSD["table_alphas"],
     script:
         "../scripts/table2.py"
 
