@@ -5,12 +5,10 @@
 # reachable here and the supported install is pip (README), see ../shared/docs/house.md.
 
 
-wildcard_constraints:
-    case=POLY_CASE_PATTERN,
-
-
 rule psd_sample:
     """Best-fitting sample of N radii of one polydisperse case (e.g. normal_a0.20, lognormal_a0.30_N2000)."""
+    wildcard_constraints:
+        case=POLY_CASE_PATTERN,
     input:
         src=package_sources("psd"),
     output:
@@ -29,6 +27,8 @@ rule psd_sample:
 
 rule psd_equivalent:
     """Equivalent bidisperse radius set of one polydisperse case (eqbi_<case>)."""
+    wildcard_constraints:
+        case=POLY_CASE_PATTERN,
     input:
         psd="results/psd/{case}.nc",
         src=package_sources("psd"),
