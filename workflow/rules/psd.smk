@@ -6,15 +6,15 @@
 
 
 rule psd_sample:
-    """Best-fitting sample of N radii of one polydisperse case (e.g. normal_a0.20, lognormal_a0.30_N2000)."""
-    wildcard_constraints:
-        case=POLY_CASE_PATTERN,
     input:
         src=package_sources("psd"),
     output:
         ensure("results/psd/{case}.nc", non_empty=True),
     log:
         "results/logs/psd/{case}.log",
+    """Best-fitting sample of N radii of one polydisperse case (e.g. normal_a0.20, lognormal_a0.30_N2000)."""
+    wildcard_constraints:
+        case=POLY_CASE_PATTERN,
     threads: 1
     resources:
         mem_mb=1000,
@@ -26,9 +26,6 @@ rule psd_sample:
 
 
 rule psd_equivalent:
-    """Equivalent bidisperse radius set of one polydisperse case (eqbi_<case>)."""
-    wildcard_constraints:
-        case=POLY_CASE_PATTERN,
     input:
         psd="results/psd/{case}.nc",
         src=package_sources("psd"),
@@ -36,6 +33,9 @@ rule psd_equivalent:
         ensure("results/psd/eqbi_{case}.nc", non_empty=True),
     log:
         "results/logs/psd/eqbi_{case}.log",
+    """Equivalent bidisperse radius set of one polydisperse case (eqbi_<case>)."""
+    wildcard_constraints:
+        case=POLY_CASE_PATTERN,
     threads: 1
     resources:
         mem_mb=500,
