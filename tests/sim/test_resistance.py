@@ -5,7 +5,8 @@ import pytest
 
 from polysusp.sim.geometry import CONTACT, LUB
 from polysusp.sim.resistance import assemble
-from polysusp.sim.solver import block_inverses, matvec, pcg, solve_direct, to_sparse
+from polysusp.sim.solver import (adjacency, block_inverses, matvec, matvec_parallel, pcg,
+                                 solve_direct, to_sparse)
 
 
 def _two_sphere_system(ai, aj, n, kind=LUB, lam_one=True, sd=0.0, gap=None):
@@ -95,11 +96,20 @@ def test_pcg_matches_direct_and_matvec_matches_dense():
     out = np.zeros((N, 6))
     matvec(D, O, pi, pj, active, na, y, out)
     np.testing.assert_allclose(out.ravel(), R @ y.ravel(), rtol=1e-12, atol=1e-12)
+    adj_ptr, adj_pair = adjacency(pi, pj, N)
+    out2 = np.zeros((N, 6))
+    matvec_parallel(D, O, pi, pj, kinds, adj_ptr, adj_pair, y, out2)
+    np.testing.assert_allclose(out2, out, rtol=1e-12, atol=1e-12)
     Dinv = np.zeros_like(D)
     assert block_inverses(D, Dinv) == -1
     ysol = np.zeros((N, 6))
     work = [np.zeros((N, 6)) for _ in range(4)]
-    it, res = pcg(D, O, pi, pj, active, na, Dinv, b, ysol, 1e-12, 5000, *work)
+    it, res = pcg(D, O, pi, pj, active, na, kinds, adj_ptr, adj_pair, False, Dinv, b, ysol,
+                  1e-12, 5000, *work)
     assert it > 0 and res < 1e-12
+    ypar = np.zeros((N, 6))
+    pcg(D, O, pi, pj, active, na, kinds, adj_ptr, adj_pair, True, Dinv, b, ypar, 1e-12, 5000,
+        *work)
+    np.testing.assert_allclose(ypar, ysol, atol=1e-10)
     np.testing.assert_allclose(ysol, solve_direct(D, O, pi, pj, active, na, b), atol=1e-9)
     assert np.all(np.linalg.eigvalsh(R) > 0)

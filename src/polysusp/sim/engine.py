@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+import numba
 import numpy as np
 
 from ..errors import SimulationError
@@ -64,8 +65,9 @@ def _rheology(S_sum: np.ndarray, volume: float) -> tuple[float, float, float, fl
 class Engine:
     """State and time stepping of one LF-DEM run (see module docstring)."""
 
-    def __init__(self, x, a, box, params: ModelParams, strain: float = 0.0, contacts=None):
-        self._setup(x, a, box, params, strain)
+    def __init__(self, x, a, box, params: ModelParams, strain: float = 0.0, contacts=None,
+                 threads: int = 1):
+        self._setup(x, a, box, params, strain, threads)
         if self.x.shape != (self.N, 3):
             raise ValueError("x must be (N, 3) with N = len(a)")
         wrap_positions(self.x, *self.box, self.s_le)
@@ -73,8 +75,10 @@ class Engine:
         self._update_geometry()
         self._update_contacts()
 
-    def _setup(self, x, a, box, params: ModelParams, strain: float):
-        """Parameters, derived constants and work buffers (no per-step allocation)."""
+    def _setup(self, x, a, box, params: ModelParams, strain: float, threads: int = 1):
+        """Parameters, derived constants and work buffers (no per-step allocation).
+
+        ``threads`` > 1 switches the solver to the numba-parallel matrix-vector product."""
         self.params = params
         self.a = np.ascontiguousarray(a, dtype=np.float64)
         self.box = tuple(float(v) for v in box)
@@ -91,6 +95,9 @@ class Engine:
         self.beta_n = params.dashpot_normal
         self.beta_t = params.dashpot_tangential
         self.volume = self.box[0] * self.box[1] * self.box[2]
+        self.parallel = threads > 1
+        if self.parallel:
+            numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
         self.V = np.zeros((N, 3))
         self.W = np.zeros((N, 3))
         self.Y = np.zeros((N, 6))  # last solution (warm start)
@@ -119,6 +126,7 @@ class Engine:
         self.xi = np.zeros((M, 3))
         self.xi0 = np.zeros((M, 3))
         self.in_contact = np.zeros(M, dtype=np.uint8)
+        self.adj_ptr, self.adj_pair = _solver.adjacency(self.pi, self.pj, self.N)
 
     def set_stiffness(self, kn: float, kt: float | None = None) -> None:
         """Change the contact springs (and the kn-dependent normal dashpot) mid-run."""
@@ -180,6 +188,7 @@ class Engine:
                     f"{self.strain:.6g} (step {self.n_steps}); this signals a bug or NaN input")
             r, z, pp, q = self._work
             it, res = _solver.pcg(self.D, self.O, self.pi, self.pj, self.active, self.n_active,
+                                  self.kind, self.adj_ptr, self.adj_pair, self.parallel,
                                   self.Dinv, self.b, self.Y, p.solver_tol, p.solver_maxiter,
                                   r, z, pp, q)
             if it < 0:
@@ -292,10 +301,10 @@ class Engine:
         }
 
     @classmethod
-    def from_state(cls, d: dict, params: ModelParams) -> "Engine":
+    def from_state(cls, d: dict, params: ModelParams, threads: int = 1) -> "Engine":
         """Rebuild an engine from :meth:`get_state` output, identical to the original."""
         eng = cls.__new__(cls)
-        eng._setup(d["x"], d["a"], d["box"], params, d["strain"])
+        eng._setup(d["x"], d["a"], d["box"], params, d["strain"], threads)
         eng.n_steps = int(d["n_steps"])
         eng.vslip_max = float(d["vslip_max"])
         eng.Y = np.array(d["Y"], dtype=np.float64)

@@ -48,7 +48,7 @@ class ModelParams:
     rot_stresslet: str = "lfdem"
     skin: float = 0.3
     solver: str = "pcg"
-    solver_tol: float = 1.0e-8
+    solver_tol: float = 1.0e-6
     solver_maxiter: int = 20000
     max_overlap_abort: float = 0.3
     extra: dict = field(default_factory=dict, compare=False, hash=False)

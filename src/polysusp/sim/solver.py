@@ -13,7 +13,7 @@ import math
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from numba import njit
+from numba import njit, prange
 
 
 @njit(cache=True)
@@ -56,7 +56,7 @@ def block_inverses(D, Dinv):
 
 @njit(cache=True)
 def matvec(D, O, pi, pj, active, n_active, y, out):
-    """out = R y for the block storage (y, out: (N, 6))."""
+    """out = R y (serial scatter over the active pairs: each block read once)."""
     N = D.shape[0]
     for i in range(N):
         for r in range(6):
@@ -76,6 +76,36 @@ def matvec(D, O, pi, pj, active, n_active, y, out):
                 sj += O[p, c, r] * y[i, c]
             out[i, r] += si
             out[j, r] += sj
+
+
+@njit(cache=True, parallel=True)
+def matvec_parallel(D, O, pi, pj, kind, adj_ptr, adj_pair, y, out):
+    """out = R y gathered one particle row at a time over numba threads.
+
+    ``adj_ptr``/``adj_pair``: CSR list of the pairs of each particle (see :func:`adjacency`);
+    pairs of kind 0 (beyond the lubrication range) carry no block and are skipped.
+    """
+    for i in prange(D.shape[0]):
+        acc = np.zeros(6)
+        for r in range(6):
+            for c in range(6):
+                acc[r] += D[i, r, c] * y[i, c]
+        for k in range(adj_ptr[i], adj_ptr[i + 1]):
+            p = adj_pair[k]
+            if kind[p] == 0:
+                continue
+            if pi[p] == i:
+                j = pj[p]
+                for r in range(6):
+                    for c in range(6):
+                        acc[r] += O[p, r, c] * y[j, c]
+            else:
+                j = pi[p]
+                for c in range(6):
+                    for r in range(6):
+                        acc[r] += O[p, c, r] * y[j, c]
+        for r in range(6):
+            out[i, r] = acc[r]
 
 
 @njit(cache=True)
@@ -98,17 +128,29 @@ def _dot(u, v):
 
 
 @njit(cache=True)
-def pcg(D, O, pi, pj, active, n_active, Dinv, b, y, tol, maxiter, r, z, p, q):
+def _apply(D, O, pi, pj, active, n_active, kind, adj_ptr, adj_pair, y, out, parallel):
+    if parallel:
+        matvec_parallel(D, O, pi, pj, kind, adj_ptr, adj_pair, y, out)
+    else:
+        matvec(D, O, pi, pj, active, n_active, y, out)
+
+
+@njit(cache=True)
+def pcg(D, O, pi, pj, active, n_active, kind, adj_ptr, adj_pair, parallel, Dinv, b, y, tol,
+        maxiter, r, z, p, q):
     """Block-Jacobi preconditioned CG; y holds the initial guess and receives the solution.
 
+    ``parallel`` selects the threaded matrix-vector product (needs ``adj_ptr``/``adj_pair``).
     Returns (iterations, relative residual); iterations = -1 if not converged in maxiter.
     """
     bnorm = math.sqrt(_dot(b, b))
     if bnorm == 0.0:
         y[:, :] = 0.0
         return 0, 0.0
-    matvec(D, O, pi, pj, active, n_active, y, q)
-    r[:, :] = b - q
+    _apply(D, O, pi, pj, active, n_active, kind, adj_ptr, adj_pair, y, q, parallel)
+    for i in range(y.shape[0]):
+        for a in range(6):
+            r[i, a] = b[i, a] - q[i, a]
     rnorm = math.sqrt(_dot(r, r))
     if rnorm <= tol * bnorm:
         return 0, rnorm / bnorm
@@ -116,7 +158,7 @@ def pcg(D, O, pi, pj, active, n_active, Dinv, b, y, tol, maxiter, r, z, p, q):
     p[:, :] = z
     rz = _dot(r, z)
     for it in range(1, maxiter + 1):
-        matvec(D, O, pi, pj, active, n_active, p, q)
+        _apply(D, O, pi, pj, active, n_active, kind, adj_ptr, adj_pair, p, q, parallel)
         pq = _dot(p, q)
         if pq <= 0.0:
             return -1, rnorm / bnorm
@@ -138,6 +180,18 @@ def pcg(D, O, pi, pj, active, n_active, Dinv, b, y, tol, maxiter, r, z, p, q):
             for a in range(6):
                 p[i, a] = z[i, a] + beta * p[i, a]
     return -1, rnorm / bnorm
+
+
+def adjacency(pi, pj, n):
+    """CSR lists of the pairs of each particle: (adj_ptr (n+1,), adj_pair)."""
+    ends = np.concatenate([pi, pj])
+    pairs = np.concatenate([np.arange(pi.size), np.arange(pj.size)])
+    order = np.argsort(ends, kind="stable")
+    adj_pair = np.ascontiguousarray(pairs[order], dtype=np.int64)
+    counts = np.bincount(ends, minlength=n)
+    adj_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(counts, out=adj_ptr[1:])
+    return adj_ptr, adj_pair
 
 
 def to_sparse(D, O, pi, pj, active, n_active) -> sp.csc_matrix:
