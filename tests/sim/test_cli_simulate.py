@@ -14,7 +14,6 @@ import pytest
 import xarray as xr
 
 from polysusp.cli import main
-from polysusp.sim.stiffness import initial_stiffness as initial_kn
 
 DATA = Path("/work/shared/docs/data")
 STATIC = DATA / "static_check_N200_phi0.45_lfdem_axes.dat"
@@ -46,7 +45,7 @@ def test_short_mono_run(tmp_path, capsys):
 
 @pytest.mark.parametrize("sd, eta", [(1e-12, 4.627412), (1.0, 5.202705)])
 def test_static_check_from_lfdem_config(tmp_path, sd, eta):
-    """model.md 11.4: stress of the 200-particle LF_DEM configuration at strain 0."""
+    """model.md 11.4: eta_r of the 200-particle LF_DEM configuration at strain 0 (default PCG)."""
     pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
     out = tmp_path / "s.nc"
     assert simulate("--init-config", STATIC, "--strain", 0, "--mu", 0, "--sd-coeff", sd,
@@ -55,10 +54,28 @@ def test_static_check_from_lfdem_config(tmp_path, sd, eta):
         assert ds.sizes["time"] == 1 and ds.attrs["n_particles"] == 200
         assert round(float(ds.eta_r[0]), 6) == eta
         assert ds.attrs["phi"] == pytest.approx(0.45, abs=1e-4)
-        if sd == 1e-12:
-            assert round(float(ds.N1[0]), 6) == -0.104059
-            assert round(float(ds.N2[0]), 6) == -0.063103
-            assert round(float(ds.Pi[0]), 6) == 0.115407
+        assert ds.attrs["initial_strain"] == 0.0
+
+
+@pytest.mark.parametrize("opts, ref", [
+    ([], (4.627412, -0.104059, -0.063103, 0.115407)),
+    (["--rot-stresslet", "jeffrey"], (4.635871, -0.104895, -0.063699, 0.115407)),
+    (["--lubrication", "normal"], (2.411689, 0.059422, -0.232465, 0.093890)),
+])
+def test_static_check_all_functions_direct_solver(tmp_path, opts, ref):
+    """model.md 11.4 table (sd_coeff 1e-12), every printed digit, with the direct solver."""
+    pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
+    out = tmp_path / "s.nc"
+    assert simulate("--init-config", STATIC, "--strain", 0, "--mu", 0, "--sd-coeff", 1e-12,
+                    "--solver", "direct", *opts, "--no-progress", "-o", out) == 0
+    with xr.open_dataset(out) as ds:
+        got = tuple(round(float(ds[v][0]), 6) for v in ("eta_r", "N1", "N2", "Pi"))
+        assert got == ref
+
+
+def a_kn(path) -> float:
+    with xr.open_dataset(path) as ds:
+        return float(ds.kn[-1])
 
 
 def test_write_config_continues_the_run(tmp_path):
@@ -66,15 +83,18 @@ def test_write_config_continues_the_run(tmp_path):
     """The final configuration (with its Lees-Edwards offset) read back gives the same stress."""
     conf = tmp_path / "final.dat"
     assert simulate("--mono", "--n", 40, "--phi", 0.5, "--strain", 0.1, "--mu", 0, "--seed", 3,
-                    "--no-progress", "--write-config", conf, "-o", tmp_path / "a.nc") == 0
+                    "--solver", "direct", "--no-progress", "--write-config", conf,
+                    "-o", tmp_path / "a.nc") == 0
     head = conf.read_text().splitlines()[1].split()
     assert float(head[-1]) > 0  # disp = LE offset after strain 0.1
     assert simulate("--init-config", conf, "--strain", 0, "--mu", 0, "--no-progress",
-                    "--kn", initial_kn(0.5), "-o", tmp_path / "b.nc") == 0
+                    "--solver", "direct", "--kn", a_kn(tmp_path / "a.nc"),
+                    "-o", tmp_path / "b.nc") == 0
     with xr.open_dataset(tmp_path / "a.nc") as a, xr.open_dataset(tmp_path / "b.nc") as b:
         assert b.attrs["initial_strain"] == pytest.approx(0.1, abs=1e-9)
-        np.testing.assert_allclose(b.eta_r[0], a.eta_r[-1], rtol=1e-6)
-        np.testing.assert_allclose(b.N2[0], a.N2[-1], rtol=1e-5, atol=1e-6)
+        for name in ("eta_r", "N1", "N2", "Pi", "contact_number", "max_overlap"):
+            np.testing.assert_allclose(b[name][0], a[name][-1], rtol=1e-9, atol=1e-12,
+                                       err_msg=name)
 
 
 def test_radius_sources(tmp_path):
