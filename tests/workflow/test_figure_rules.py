@@ -1,6 +1,7 @@
 """Rule-level tests of figures.smk: every figure rule on tiny synthetic datasets (exactly the
 docs/design.md schema) placed at the dataset paths of a temporary directory; outputs opened
-and checked, the figure notes logged, and `snakemake --report` with every figure caption."""
+and checked, the figure notes logged, and `snakemake --report` with every figure caption.
+(Byte-for-byte determinism of plot() is tested in tests/figures.)"""
 
 from __future__ import annotations
 
@@ -60,15 +61,6 @@ def test_figure_files(workdir, name):
 def test_missing_data_is_noted_in_log(workdir):
     log = (workdir / "results" / "logs" / "figures" / "pair_distribution.log").read_text()
     assert "note: no pair distribution for delta = 2 at zeta = 0.85" in log
-
-
-def test_rerun_is_noop_and_bytes_are_stable(workdir):
-    png = workdir / "results" / "figures" / "eta_zeta.png"
-    before = png.read_bytes()
-    png.unlink()
-    run_snakemake(workdir, CONFIG, ["fig_eta_zeta"], extra_args=["--allowed-rules",
-                                                                 "fig_eta_zeta", "--nocolor"])
-    assert png.read_bytes() == before
 
 
 def test_report_has_every_figure_caption(workdir):

@@ -12,15 +12,15 @@ import subprocess
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
-import xarray as xr  # noqa: E402
+import matplotlib.pyplot as plt
+import pytest
+import xarray as xr
 
-from polysusp.analysis.claims import claims_table, write_claims  # noqa: E402
-from polysusp.figures import latex  # noqa: E402
+from polysusp.analysis.claims import claims_table, write_claims
+from polysusp.figures import latex
 
-from .conftest import REPO, TINY_PSD, run_snakemake  # noqa: E402
-from .test_figure_rules import FIGURES, place_datasets  # noqa: E402
+from .conftest import REPO, TINY_PSD, run_snakemake
+from .test_figure_rules import FIGURES, place_datasets
 
 pytestmark = [pytest.mark.workflow,
               pytest.mark.skipif(shutil.which("latexmk") is None or
@@ -55,7 +55,8 @@ def test_pdf_has_every_caption(workdir):
     pdf = workdir / "results" / "paper" / "paper.pdf"
     assert pdf.read_bytes().startswith(b"%PDF-")
     assert latex.missing_captions(REPO / "paper" / "paper.tex", pdf) == []
-    text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True).stdout
+    text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
+                          check=True).stdout
     assert "Reproduction scorecard" in text
 
 

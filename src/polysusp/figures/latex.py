@@ -89,7 +89,7 @@ def build(tex: str, pdf: str, build_dir: str, texinputs: list[str]) -> Path:
     env["FORCE_SOURCE_DATE"] = "1"
     cmd = ["latexmk", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
            f"-outdir={out.resolve()}", str(tex_path.resolve())]
-    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
     log = out / (tex_path.stem + ".log")
     log_text = log.read_text(errors="replace") if log.exists() else ""
     problems = log_problems(log_text)
