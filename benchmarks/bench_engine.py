@@ -56,7 +56,7 @@ def main():
     ap.add_argument("--transient", type=float, default=0.3)
     ap.add_argument("--measure", type=float, default=0.2)
     ap.add_argument("--solver", default="pcg")
-    ap.add_argument("--tol", type=float, default=1e-8)
+    ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--disp-max", type=float, default=1e-3)
     args = ap.parse_args()
