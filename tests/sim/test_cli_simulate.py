@@ -215,3 +215,21 @@ def test_sigterm_writes_checkpoint(tmp_path):
     proc.wait(timeout=120)
     assert proc.returncode == 130 and "checkpoint written" in err
     assert (tmp_path / "r.nc.ckpt").exists() and not (tmp_path / "r.nc").exists()
+
+
+def test_same_command_same_bytes(tmp_path):
+    """Issue 7: the same options and seed give bitwise-identical run files (separate processes)."""
+    prog, args = _cli("--bidisperse", 2, 0.65, "--n", 30, "--phi", 0.5, "--strain", 0.03,
+                      "--seed", 2, "--snapshots", 1, "--no-progress")
+    files = []
+    for name in ("a.nc", "b.nc"):
+        subprocess.run(prog + args + ["-o", str(tmp_path / name)], check=True, timeout=300,
+                       capture_output=True)
+        files.append(tmp_path / name)
+    with xr.open_dataset(files[0]) as a, xr.open_dataset(files[1]) as b:
+        same_commit = a.attrs["git_commit"] == b.attrs["git_commit"]
+        a.attrs.pop("git_commit")
+        b.attrs.pop("git_commit")
+        assert a.identical(b)
+    if same_commit:  # another engineer may commit between the two runs
+        assert files[0].read_bytes() == files[1].read_bytes()
