@@ -94,3 +94,10 @@ def test_unreachable_phi_is_a_user_error():
 def test_bad_input(a, phi):
     with pytest.raises(UserError):
         random_configuration(a, phi, 0)
+
+
+def test_box_too_small_for_the_largest_spheres():
+    """A few huge spheres in a small box would meet two images of each other: refuse."""
+    a = _bidisperse(4.0, 0.5, 250)  # 4 large spheres, L = 13.5 < 4 * 1.01 * a_max
+    with pytest.raises(UserError, match=r"shorter than 4 times the largest .* at least about \d+"):
+        random_configuration(a, 0.62, 0)

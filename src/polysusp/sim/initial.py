@@ -14,6 +14,8 @@ Contract
   by FIRE (Bitzek et al. 2006, PRL 97, 170201) with a capped step, plain periodic images (no
   shear shift) and a Verlet list from the cell list of ``polysusp.sim.neighbours``, until
   ``max (a'_i + a'_j - r) / (a'_i + a'_j) < max_overlap``.
+* The box must hold the largest pair without a second periodic image: ``L >= 4 (1+eps) a_max``
+  (else :class:`UserError` asks for more particles).
 * Guarantee: at the true radii, every pair has ``overlap / (a_i + a_j) < max_overlap``; for
   ``eps > max_overlap`` every gap is in fact positive (``>~ eps (a_i + a_j)``).
 * A stage that does not converge (jammed) is retried with half the compression step (up to
@@ -224,6 +226,14 @@ def random_configuration(
     if eps is not None and eps < 0:
         raise UserError(f"inflation eps={eps} must be >= 0.")
     L = box_length(a, phi)
+    l_min = 4.0 * (1.0 + max(eps_list)) * float(a.max())
+    if a.size > 1 and L < l_min:
+        n_need = math.ceil(a.size * (l_min / L) ** 3)
+        raise UserError(
+            f"the box (side {L:.4g}) is shorter than 4 times the largest (inflated) radius "
+            f"({l_min:.4g}), so the largest spheres would meet two periodic images of each other; "
+            f"use at least about {n_need} particles."
+        )
     rng = np.random.default_rng(seed)
     x = rng.random((a.size, 3)) * L
     if a.size == 1:
