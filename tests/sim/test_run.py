@@ -250,7 +250,7 @@ def test_kn_tuning_during_transient_and_exact_resume(tmp_path):
     with xr.open_dataset(ref) as ds:
         kn = ds.kn.values
         assert kn[0] == 1e4 and ds.attrs["param_kn"] == 1e4
-        after = ds.strain.values > 0.5 + 1e-9
+        after = ds.strain.values >= 0.5 - 1e-9  # averaged samples: one kn
         assert np.all(kn[after] == kn[-1]) and kn[-1] > 1e4  # raised, then fixed
         assert ds.attrs["kn_final"] == kn[-1] and ds.attrs["kt_final"] == kn[-1] / 2
         assert np.all(np.diff(kn) >= 0)

@@ -264,7 +264,8 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
         raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
                               f"{engine.strain:.6g}, step {engine.n_steps}; lower --disp-max or "
                               f"raise --kn.")
-    if spec.nominal_strain(k) >= spec.effective_transient - 1e-9 * spec.sample_interval:
+    averaged = spec.nominal_strain(k) >= spec.effective_transient - 1e-9 * spec.sample_interval
+    if averaged:
         acc.s_hyd += np.asarray(smp.S_hyd, dtype=np.float64)
         acc.s_con += np.asarray(smp.S_con, dtype=np.float64)
         acc.n_avg += 1
@@ -274,7 +275,7 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
         acc.snap_x[j] = np.asarray(engine.x, dtype=np.float64)
         acc.snap_strain[j] = float(engine.strain) - spec.strain0
     acc.k_next = k + 1
-    if acc.tuner is not None:
+    if acc.tuner is not None and not averaged:  # every averaged sample sees the final kn
         kn = float(engine.params.kn)
         new = acc.tuner.update(spec.nominal_strain(k), float(smp.max_overlap), kn)
         if new is not None and new != kn:
