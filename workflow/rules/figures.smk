@@ -2,7 +2,9 @@
 # in psd.smk. Each rule calls polysusp.figures.<module>.make() through scripts/figure.py; the
 # options come from the `figures` section of the config. A figure whose data the tier lacks
 # is drawn from what exists and carries a note saying so.
-from polysusp.analysis.campaign import expand_campaign as _fig_expand_campaign
+# `snakemake --lint` asks for a conda env per rule: kept, no conda channel is reachable here
+# (house.md); the software is the polysusp package itself, installed with pip.
+from polysusp.figures.illustration import runs_for_config
 
 FIG = config["figures"]
 FIG_SRC = package_sources("figures")
@@ -10,21 +12,6 @@ RHEOLOGY = "results/datasets/rheology.nc"
 PARTICLE_STRESS = "results/datasets/particle_stress.nc"
 PAIR_DISTRIBUTION = "results/datasets/pair_distribution.nc"
 MARON_PIERCE = "results/fits/maron_pierce.nc"
-
-
-def fig_outputs(name):
-    """PDF and PNG of one figure; the PNG goes into the report with its caption."""
-    return {
-        "pdf": f"results/figures/{name}.pdf",
-        "png": report(
-            f"results/figures/{name}.png",
-            caption=f"../report/fig_{name}.rst",
-            category="Figures",
-            labels={"figure": FIGURE_NUMBERS[name]},
-        ),
-    }
-
-
 FIGURE_NUMBERS = {
     "illustration": "1",
     "eta_zeta": "2",
@@ -37,37 +24,26 @@ FIGURE_NUMBERS = {
 }
 
 
-def illustration_choice():
-    """The two run files of figure 1 (polysusp.figures.illustration.choose_runs)."""
-    from polysusp.figures.illustration import choose_runs
-
-    runs = [(j.case, j.phi, j.seed) for j in _fig_expand_campaign(config)]
-    opt = FIG["illustration"]
-    return choose_runs(runs, opt["family"], opt["alpha"], opt["phi"], opt.get("seed"))
-
-
-def illustration_run(kind):
-    def path(wildcards):
-        case, phi, seed = illustration_choice()[kind]
-        return f"results/runs/case~{case}/phi~{phi:.2f}/seed~{seed}.nc"
-
-    return path
-
-
 rule fig_illustration:
     """Figure 1: slice of a normal suspension beside its equivalent bidisperse suspension."""
     input:
-        run_poly=illustration_run("poly"),
-        run_eqbi=illustration_run("eqbi"),
+        run_poly=lambda w: runs_for_config(config)["poly_path"],
+        run_eqbi=lambda w: runs_for_config(config)["eqbi_path"],
         src=FIG_SRC,
     output:
-        **fig_outputs("illustration"),
+        pdf="results/figures/illustration.pdf",
+        png=report(
+            "results/figures/illustration.png",
+            caption="../report/fig_illustration.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["illustration"]},
+        ),
     params:
         module="illustration",
         options=lambda w: {
             "snapshot": FIG["illustration"]["snapshot"],
-            "labels": list(illustration_choice()["labels"]),
-            "notes": illustration_choice()["notes"],
+            "labels": list(runs_for_config(config)["labels"]),
+            "notes": runs_for_config(config)["notes"],
         },
     log:
         "results/logs/figures/illustration.log",
@@ -85,7 +61,13 @@ rule fig_eta_zeta:
         rheology=RHEOLOGY,
         src=FIG_SRC,
     output:
-        **fig_outputs("eta_zeta"),
+        pdf="results/figures/eta_zeta.pdf",
+        png=report(
+            "results/figures/eta_zeta.png",
+            caption="../report/fig_eta_zeta.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["eta_zeta"]},
+        ),
     params:
         module="eta_zeta",
         options=FIG["eta_zeta"],
@@ -105,7 +87,13 @@ rule fig_bidisperse_rheology:
         rheology=RHEOLOGY,
         src=FIG_SRC,
     output:
-        **fig_outputs("bidisperse_rheology"),
+        pdf="results/figures/bidisperse_rheology.pdf",
+        png=report(
+            "results/figures/bidisperse_rheology.png",
+            caption="../report/fig_bidisperse_rheology.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["bidisperse_rheology"]},
+        ),
     params:
         module="bidisperse_rheology",
         options=FIG["bidisperse_rheology"],
@@ -125,7 +113,13 @@ rule fig_pair_distribution:
         pair_distribution=PAIR_DISTRIBUTION,
         src=FIG_SRC,
     output:
-        **fig_outputs("pair_distribution"),
+        pdf="results/figures/pair_distribution.pdf",
+        png=report(
+            "results/figures/pair_distribution.png",
+            caption="../report/fig_pair_distribution.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["pair_distribution"]},
+        ),
     params:
         module="pair_distribution",
         options=FIG["pair_distribution"],
@@ -146,7 +140,13 @@ rule fig_collapse:
         fits=MARON_PIERCE,
         src=FIG_SRC,
     output:
-        **fig_outputs("collapse"),
+        pdf="results/figures/collapse.pdf",
+        png=report(
+            "results/figures/collapse.png",
+            caption="../report/fig_collapse.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["collapse"]},
+        ),
     params:
         module="collapse",
         options=FIG["collapse"],
@@ -167,7 +167,13 @@ rule fig_collapse_poly:
         fits=MARON_PIERCE,
         src=FIG_SRC,
     output:
-        **fig_outputs("collapse_poly"),
+        pdf="results/figures/collapse_poly.pdf",
+        png=report(
+            "results/figures/collapse_poly.png",
+            caption="../report/fig_collapse_poly.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["collapse_poly"]},
+        ),
     params:
         module="collapse_poly",
         options=FIG["collapse_poly"],
@@ -187,7 +193,13 @@ rule fig_poly_rheology:
         rheology=RHEOLOGY,
         src=FIG_SRC,
     output:
-        **fig_outputs("poly_rheology"),
+        pdf="results/figures/poly_rheology.pdf",
+        png=report(
+            "results/figures/poly_rheology.png",
+            caption="../report/fig_poly_rheology.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["poly_rheology"]},
+        ),
     params:
         module="poly_rheology",
         options=FIG["poly_rheology"],
@@ -207,7 +219,13 @@ rule fig_particle_stress:
         particle_stress=PARTICLE_STRESS,
         src=FIG_SRC,
     output:
-        **fig_outputs("particle_stress"),
+        pdf="results/figures/particle_stress.pdf",
+        png=report(
+            "results/figures/particle_stress.png",
+            caption="../report/fig_particle_stress.rst",
+            category="Figures",
+            labels={"figure": FIGURE_NUMBERS["particle_stress"]},
+        ),
     params:
         module="particle_stress",
         options=FIG["particle_stress"],

@@ -1,7 +1,8 @@
 # The manuscript: generated snippets (numbers of the text), the phi_m table, and the PDF built
 # with latexmk from paper/paper.tex (README: TeX Live apt line). Logic: polysusp.figures.snippets
 # and polysusp.figures.latex.
-from polysusp.analysis.campaign import expand_campaign as _paper_expand_campaign
+# Lint: the per-rule conda warning is kept for the reason given in figures.smk.
+from polysusp.figures.snippets import campaign_summary
 
 PAPER = config["paper"]
 # the manuscript source lives in the repository, also when running with --directory elsewhere
@@ -15,15 +16,6 @@ PAPER_TABLES = [
     "results/tables/phi_m.tex",
     "results/tables/claims.tex",
 ]
-
-
-def paper_summary():
-    """Tier, N, strain, seeds, phi and cases of the campaign, for the text (plain data)."""
-    from polysusp.figures.snippets import run_summary
-
-    summary = run_summary(_paper_expand_campaign(config), config)
-    summary["illustration"] = illustration_choice()["labels"][0]
-    return summary
 
 
 rule table_phi_m:
@@ -53,7 +45,7 @@ rule paper_snippets:
     output:
         PAPER_SNIPPETS,
     params:
-        summary=lambda w: paper_summary(),
+        summary=lambda w: campaign_summary(config),
         outdir="results/paper/generated",
     log:
         "results/logs/paper/snippets.log",

@@ -99,6 +99,20 @@ def choose_runs(runs, family: str = "normal", alpha: float = 0.2, phi: float = 0
             "labels": (rf"{name}, $\alpha = {alpha_of(c):.2f}$", "equivalent bidisperse")}
 
 
+def runs_for_config(config: dict) -> dict:
+    """:func:`choose_runs` for a workflow config (its campaign and ``figures.illustration``),
+    with the run-file paths ``poly_path`` and ``eqbi_path`` added."""
+    from ..analysis.campaign import expand_campaign, run_path
+
+    opt = (config.get("figures") or {}).get("illustration") or {}
+    runs = [(j.case, j.phi, j.seed) for j in expand_campaign(config)]
+    out = choose_runs(runs, opt.get("family", "normal"), opt.get("alpha", 0.2),
+                      opt.get("phi", 0.6), opt.get("seed"))
+    out["poly_path"] = run_path(*out["poly"])
+    out["eqbi_path"] = run_path(*out["eqbi"])
+    return out
+
+
 def _panel(run: xr.Dataset, snapshot: int, label: str) -> dict:
     for name in ("radius", "snapshot_x"):
         if name not in run.variables:

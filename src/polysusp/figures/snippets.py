@@ -68,6 +68,17 @@ def run_summary(jobs, config: dict) -> dict:
     }
 
 
+def campaign_summary(config: dict) -> dict:
+    """:func:`run_summary` of the campaign of a workflow config, with the label of the
+    suspension of figure 1 (``illustration``)."""
+    from ..analysis.campaign import expand_campaign
+    from .illustration import runs_for_config
+
+    summary = run_summary(expand_campaign(config), config)
+    summary["illustration"] = runs_for_config(config)["labels"][0]
+    return summary
+
+
 def model_parameters(simulation: dict) -> dict:
     """The LF-DEM parameters actually used: ``polysusp.sim.params.ModelParams`` defaults with
     the overrides of the config's ``simulation.model`` (or ``simulation.params``) section."""
