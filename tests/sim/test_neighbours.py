@@ -168,3 +168,12 @@ def test_rebuild_criterion_is_safe_under_affine_shear():
         wrap_positions(x, L, L, L, s)
         qi, qj = candidate_pairs(x, a, (L, L, L), s, 0.0)
         assert set(zip(qi.tolist(), qj.tolist())) <= listed
+
+
+def test_check_box():
+    from polysusp.errors import UserError
+    from polysusp.sim.neighbours import check_box
+
+    check_box(np.ones(10), (5.6, 5.6, 5.6), 0.5, 0.3)  # 2 * (2.5 + 0.3) = 5.6: fine
+    with pytest.raises(UserError, match=r"shorter than twice .* at least about 11 particles"):
+        check_box(np.ones(10), (5.59, 10.0, 10.0), 0.5, 0.3)

@@ -18,6 +18,8 @@ Contract
   for the stencil are scanned once in full; one cell in all directions -> the O(N^2) loop.
 * ``needs_rebuild(disp_since_build_max, strain_since_build, r_max, skin)``: Verlet criterion of
   9.3, ``gammadot (r_max + skin) dgamma + 2 max_i |int V_i dt| > skin`` (gammadot = 1).
+* ``check_box(a, box, lub_max_gap, skin)``: UserError if a box side is below
+  ``2 (max r_lub + skin)`` (the minimum-image rule would miss a second image).
 * ``brute_force_pairs(...)``: the O(N^2) reference with the same output (tests, tiny boxes).
 """
 
@@ -64,6 +66,25 @@ def _lub_range_vec(ai, aj, xi_max):
     ratio = ai / aj
     near = (ratio > 0.5) & (ratio < 2.0)
     return np.where(near, ai + aj + xi_max * 0.5 * (ai + aj), ai + aj + xi_max * np.minimum(ai, aj))
+
+
+def check_box(a, box, lub_max_gap: float = 0.5, skin: float = 0.0) -> None:
+    """Raise :class:`UserError` unless every box side is >= ``2 (max r_lub + skin)``.
+
+    Below that a pair within range could interact through two periodic images, which the
+    minimum-image rule (model.md 2.3) ignores. The message says how many particles are needed.
+    """
+    from ..errors import UserError
+
+    a = np.asarray(a, dtype=np.float64)
+    need = 2.0 * (max_lub_range(a, lub_max_gap) + float(skin))
+    short = min(float(v) for v in box)
+    if short < need:
+        n_need = int(np.ceil(a.size * (need / short) ** 3))
+        raise UserError(
+            f"the box side {short:.4g} is shorter than twice the largest interaction range "
+            f"({need:.4g}) of these radii; use at least about {n_need} particles."
+        )
 
 
 def needs_rebuild(disp_since_build_max, strain_since_build, r_max, skin) -> bool:
