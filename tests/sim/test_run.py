@@ -296,7 +296,7 @@ def test_checkpoint_of_other_run_is_ignored(tmp_path):
 
 def test_simulation_error_leaves_no_result_and_keeps_checkpoint(tmp_path):
     out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
-    spec = fake_spec(params=FakeParams(fail_at_strain=0.15), checkpoint_every=1e-9)
+    spec = fake_spec(params=FakeParams(fail_at_strain=0.03), checkpoint_every=1e-9)
     with pytest.raises(SimulationError, match="particles 0 and 1.*checkpoint kept.*no run file"):
         run(spec, out)
     assert not out.exists() and ckpt.exists()
@@ -366,3 +366,33 @@ def test_sigkill_and_resume_bit_identical(tmp_path):
         for ds in (r, o):  # other engineers may commit between the two processes
             ds.attrs.pop("git_commit")
         assert r.identical(o)
+
+
+def real_spec(**kw):
+    """A small bidisperse RunSpec for the real engine (random start from sim.initial)."""
+    from polysusp.sim.params import ModelParams
+
+    a = np.r_[np.full(14, 0.85), np.full(6, 1.35)]
+    return RunSpec(a=a, phi=0.5, strain=0.1, transient=0.05, seed=4,
+                   params=ModelParams(mu=0.2, kn=1e4), **kw)
+
+
+def test_real_engine_crash_and_resume_bit_identical(tmp_path):
+    """The same driver check with polysusp.sim.engine.Engine, a crash injected mid-run."""
+    from polysusp.sim.engine import Engine
+
+    class CrashingEngine(Engine):
+        def step(self, max_dt=math.inf):
+            if self.n_steps == 90:
+                raise Crash
+            return super().step(max_dt)
+
+    ref = run(real_spec(snapshots=1), tmp_path / "ref.nc", engine_cls=Engine)
+    out = tmp_path / "r.nc"
+    with pytest.raises(Crash):
+        run(real_spec(snapshots=1, checkpoint_every=0.02), out, engine_cls=CrashingEngine)
+    assert 0 < read_checkpoint(tmp_path / "r.nc.ckpt")["engine"]["n_steps"] <= 90
+    run(real_spec(snapshots=1), out, resume=True, engine_cls=Engine)
+    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
+        assert r.identical(o)
+        assert r.sizes["time"] == 11 and r.attrs["n_steps_total"] > 90
