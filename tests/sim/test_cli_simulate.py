@@ -233,3 +233,70 @@ def test_same_command_same_bytes(tmp_path):
         assert a.identical(b)
     if same_commit:  # another engineer may commit between the two runs
         assert files[0].read_bytes() == files[1].read_bytes()
+
+
+def _mutations():
+    """Malformed variants of the 11.4 configuration file (text in, text out)."""
+    from hypothesis import strategies as st
+
+    lines = STATIC.read_text().splitlines()
+
+    @st.composite
+    def mutate(draw):
+        out = list(lines)
+        kind = draw(st.sampled_from(["drop", "dup", "token", "truncate", "header", "overlap",
+                                     "blank-header", "binary"]))
+        i = draw(st.integers(2, len(out) - 1))
+        if kind == "drop":
+            del out[i]
+        elif kind == "dup":
+            out.insert(i, out[i])
+        elif kind == "token":
+            toks = out[i].split()
+            j = draw(st.integers(0, len(toks) - 1))
+            toks[j] = draw(st.sampled_from(["nan", "-1", "0", "x", "1e400", "", "1,5", "inf"]))
+            out[i] = " ".join(toks)
+        elif kind == "truncate":
+            text = "\n".join(out)
+            return text[: draw(st.integers(0, len(text) - 1))]
+        elif kind == "header":
+            toks = out[1].split()
+            j = draw(st.integers(1, len(toks) - 1))
+            toks[j] = draw(st.sampled_from(["-3", "0", "0.9", "abc", "1e9", "2.5"]))
+            out[1] = " ".join(toks)
+        elif kind == "overlap":
+            out[3] = " ".join(out[2].split()[:3] + ["1"])
+        elif kind == "blank-header":
+            out = out[2:]
+        else:
+            return "\x00\xff" * 50
+        return "\n".join(out) + "\n"
+
+    return mutate()
+
+
+def test_fuzz_malformed_lfdem_files(tmp_path_factory, capsys):
+    """Issue 7: malformed configuration files give one clean error line, never a traceback."""
+    from hypothesis import HealthCheck, given, settings
+
+    pytest.importorskip("polysusp.sim.io", reason="sim.io (LF_DEM format) not written yet")
+
+    @settings(max_examples=40, deadline=None, derandomize=True,
+              suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(text=_mutations())
+    def check(text):
+        d = tmp_path_factory.mktemp("fuzz")
+        conf, out = d / "c.dat", d / "r.nc"
+        conf.write_bytes(text.encode("utf-8", "surrogateescape"))
+        capsys.readouterr()
+        code = simulate("--init-config", conf, "--strain", 0, "--mu", 0, "--no-progress",
+                        "-o", out)
+        err = capsys.readouterr().err
+        assert "Traceback" not in err
+        if code != 0:
+            assert code == 2 and err.strip().splitlines()[-1].startswith("polysusp: error:")
+            assert not out.exists()
+        else:
+            assert out.exists()
+
+    check()
