@@ -124,6 +124,13 @@ def test_radius_sources(tmp_path):
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--mu", -1], "mu"),
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--threads", 999], "threads"),
     (["--bidisperse", 0.5, 0.5, "--phi", 0.5, "--n", 10, "--strain", 1], "delta"),
+    (["--bidisperse", 2, 1.5, "--phi", 0.5, "--n", 10, "--strain", 1], "zeta"),
+    (["--mono", "--phi", 0.5, "--n", 1, "--strain", 1], "--n"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--sample-interval", 0], "sample-interval"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--sample-interval", 0.3], "multiple"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--snapshots", -1], "snapshots"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--checkpoint-every", 0], "checkpoint"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--kn", -5], "kn"),
     (["--radii", "/nonexistent/r.txt", "--phi", 0.5, "--strain", 1], "does not exist"),
     (["--init-config", "/nonexistent/c.dat", "--strain", 0], "does not exist"),
 ])
