@@ -23,8 +23,8 @@ def test_pair_distribution_panels_are_dataset_slices(pair_distribution):
         p["g"]["ls"][1], pair_distribution["g"].sel(case="bi_d2_z0.50", pair="ls").values)
     assert p["g"]["ss"][2] is None and any("zeta = 0.9" in n for n in p["notes"])
     assert p["vmin"] == 0.0
-    assert p["vmax"] >= max(np.nanpercentile(a, 99.5) for k in p["g"] for a in p["g"][k]
-                            if a is not None)
+    pooled = np.concatenate([a.ravel() for k in p["g"] for a in p["g"][k] if a is not None])
+    assert p["vmax"] == pytest.approx(np.percentile(pooled, 99))
     np.testing.assert_array_equal(p["x"], pair_distribution["x"].values)
 
 

@@ -21,8 +21,8 @@ PAIR_LABELS = {"ss": r"$g_{\mathrm{s-s}}$", "ls": r"$g_{\mathrm{l-s}}$", "ll": r
 def prepare(pairdist: xr.Dataset, zetas=(0.15, 0.35, 0.5, 0.65, 0.85), delta: float = 2,
             vmax: float | None = None, tol: float = 0.02) -> dict:
     """``g[pair][k]`` (2-D array over x, y, or None when zeta number k is missing), the bin
-    centres ``x``, ``y`` and a shared colour range ``(0, vmax)`` (default: the largest 99.5th
-    percentile of all panels)."""
+    centres ``x``, ``y`` and a shared colour range ``(0, vmax)`` (default: the 99th percentile of all
+    panels pooled; larger values saturate, shown by the colour bar's arrow)."""
     select.require(pairdist, ("g",), "pair distribution dataset")
     notes: list[str] = []
     cases = np.asarray(pairdist["case"].values).astype(str)
@@ -47,9 +47,14 @@ def prepare(pairdist: xr.Dataset, zetas=(0.15, 0.35, 0.5, 0.65, 0.85), delta: fl
     if lost:
         notes.append(f"no pair distribution for delta = {delta:g} at zeta = " + ", ".join(lost))
     if vmax is None:
-        tops = [np.nanpercentile(a, 99.5) for p in PAIRS for a in g[p] if a is not None]
-        vmax = float(max(tops)) if tops else 1.0
+        pooled = [a[np.isfinite(a)] for p in PAIRS for a in g[p] if a is not None]
+        pooled = np.concatenate(pooled) if pooled else np.array([])
+        vmax = float(np.percentile(pooled, 99)) if pooled.size else 1.0
+        vmax = vmax if vmax > 0 else 1.0
     phi = pairdist.attrs.get("phi")
+    if phi is None and "phi_case" in pairdist.variables:
+        phis = np.unique(np.asarray(pairdist["phi_case"].values, dtype=float))
+        phi = float(phis[0]) if phis.size == 1 else None
     return {
         "x": np.asarray(pairdist["x"].values, dtype=float),
         "y": np.asarray(pairdist["y"].values, dtype=float),
@@ -84,10 +89,10 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
                 ax.set_ylabel(PAIR_LABELS[p] + "\n" + style.label("y_small"))
             if r == 2:
                 ax.set_xlabel(style.label("x_small"))
-            style.panel_label(ax, "abcdefghijklmnopqrstuvwxyz"[r * nz + k] + ")", color="w",
-                              fontsize=7)
+            style.panel_label(ax, "abcdefghijklmnopqrstuvwxyz"[r * nz + k] + ")", fontsize=7,
+                              bbox={"fc": "w", "ec": "none", "pad": 0.8, "alpha": 0.8})
     if mesh is not None:
-        fig.colorbar(mesh, ax=axes, shrink=0.8, label=style.label("g"))
+        fig.colorbar(mesh, ax=axes, shrink=0.8, label=style.label("g"), extend="max")
     title = rf"$\delta = {prepared['delta']:g}$"
     if prepared["phi"] is not None:
         title += rf", $\phi = {prepared['phi']:g}$"
