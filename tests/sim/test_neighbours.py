@@ -177,3 +177,11 @@ def test_check_box():
     check_box(np.ones(10), (5.6, 5.6, 5.6), 0.5, 0.3)  # 2 * (2.5 + 0.3) = 5.6: fine
     with pytest.raises(UserError, match=r"shorter than twice .* at least about 11 particles"):
         check_box(np.ones(10), (5.59, 10.0, 10.0), 0.5, 0.3)
+
+
+def test_positions_outside_the_box_are_refused():
+    x = np.array([[1.0, 1.0, 1.0], [10.5, 1.0, 1.0]])
+    with pytest.raises(ValueError, match="primary box"):
+        candidate_pairs(x, np.ones(2), (10.0, 10.0, 10.0), 0.0, 0.3)
+    with pytest.raises(ValueError, match=r"\(N, 3\)"):
+        candidate_pairs(x, np.ones(3), (10.0, 10.0, 10.0), 0.0, 0.3)

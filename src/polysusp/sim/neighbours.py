@@ -378,4 +378,8 @@ def candidate_pairs(x, a, box, s_le, skin, lub_max_gap: float = 0.5):
     x = np.ascontiguousarray(x, dtype=np.float64)
     a = np.ascontiguousarray(a, dtype=np.float64)
     Lx, Ly, Lz = (float(v) for v in box)
+    if x.ndim != 2 or x.shape[1] != 3 or a.shape != (x.shape[0],):
+        raise ValueError(f"positions {x.shape} and radii {a.shape} must be (N, 3) and (N,).")
+    if x.size and not (x.min() >= 0.0 and np.all(x.max(axis=0) < (Lx, Ly, Lz))):
+        raise ValueError("positions must lie in the primary box [0, L); call wrap_positions first.")
     return cell_list_pairs(x, a, Lx, Ly, Lz, float(s_le), float(lub_max_gap), float(skin))
