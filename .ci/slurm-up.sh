@@ -85,7 +85,7 @@ SlurmdLogFile=$SLURM_DIR/log/slurmd.log
 SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
-MinJobAge=300
+MinJobAge=3600
 $ACCT
 JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/none

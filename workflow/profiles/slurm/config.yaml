@@ -32,6 +32,6 @@ latency-wait: 60
 show-failed-logs: true
 # print each job's command (the polysusp simulate call with all its options)
 printshellcmds: true
-# be kind to the scheduler: at most 10 sbatch calls per second, one status query per 10 s
-max-jobs-per-second: 10
-max-status-checks-per-second: 0.1
+# be kind to the scheduler: at most 5 sbatch calls per second (status queries are already
+# spaced by the plugin: 40 s after submission, then 10 s longer each time nothing finished)
+max-jobs-per-second: 5
