@@ -3,7 +3,7 @@
 Usage: python benchmarks/bench_initial.py [--seeds 3] [--large]
 
 Cases: monodisperse at phi 0.60 and 0.62, bidisperse 1:1.4 equal volumes at 0.60,
-bidisperse 1:2 and 1:4 with zeta = 0.65 at 0.62, each at N = 250, 500, 1000 (and 2000 with
+bidisperse 1:2 and 1:4 with zeta = 0.65 and log-normal radii (sigma 0.3) at 0.62, each at N = 250, 500, 1000 (and 2000 with
 --large). Prints the median wall time over seeds, the inflation finally kept, the number of
 FIRE iterations and the smallest relative gap (r - a_i - a_j)/(a_i + a_j) at the true radii.
 A first tiny call compiles the numba kernels (cache=True) and is not timed.
@@ -24,6 +24,12 @@ from polysusp.sim.neighbours import cell_list_pairs
 def bidisperse(delta: float, zeta: float, n: int) -> np.ndarray:
     n_l = round(n * zeta / (zeta + (1 - zeta) * delta**3))
     a = np.r_[np.ones(n - n_l), np.full(n_l, delta)]
+    return a / a.mean()
+
+
+def lognormal(sigma: float, n: int) -> np.ndarray:
+    """Log-normal radii (log-standard deviation sigma, fixed draw), mean radius 1."""
+    a = np.exp(np.random.default_rng(12345).normal(0.0, sigma, n))
     return a / a.mean()
 
 
@@ -48,6 +54,7 @@ def main() -> None:
         ("bi1.4_z0.5", lambda n: bidisperse(1.4, 0.5, n), 0.60),
         ("bi2_z0.65", lambda n: bidisperse(2.0, 0.65, n), 0.62),
         ("bi4_z0.65", lambda n: bidisperse(4.0, 0.65, n), 0.62),
+        ("logn_s0.3", lambda n: lognormal(0.3, n), 0.62),
     ]
     print(
         f"{'case':>11} {'phi':>5} {'N':>5} {'median s':>9} {'max s':>7} {'ok':>4} "

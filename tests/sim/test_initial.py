@@ -71,6 +71,13 @@ def test_positions_are_spatially_uniform():
         assert 0.4 < frac < 0.6
 
 
+def test_monodisperse_062_with_reduced_eps():
+    info = {}
+    x, box = random_configuration(np.ones(200), 0.62, 5, eps=0.004, info=info)
+    assert info["eps"] == 0.004
+    assert _relative_gaps(x, np.ones(200), box[0]).min() > 0.0
+
+
 def test_explicit_eps_gives_gap_at_least_about_eps():
     a = np.r_[np.ones(60), np.full(60, 1.4)]
     x, box = random_configuration(a, 0.5, 1, eps=0.02)
