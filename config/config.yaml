@@ -62,23 +62,26 @@ paper:
   check_captions: true       # pdftotext must find every caption in the PDF
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: every case a figure needs, at N = 200 and 1.5 strain (0.5 transient), 1 seed:
-# about 80 runs of ~80 s each on one core (cost model below), i.e. roughly an hour with -j2.
+# Default tier: every case a figure needs at N = 200 and 3 strain (1 discarded), 1 seed:
+# 82 runs. Estimated (not measured end to end) from the measured CPU cost of polysusp
+# simulate (1e-5 to 2.2e-5 s per particle-step, 2500-7000 steps per strain): ~70 s per run,
+# ~1.6 core-hours in all, i.e. about 50 min with `snakemake -j2` on an otherwise idle machine.
 simulation:
   n_particles: 200           # smallest N at which delta = 4 packs to phi = 0.6
-  strain: 1.5                # run length [strain] (paper 30)
-  transient: 0.5             # discarded start [strain] (paper 2)
+  strain: 3.0                # run length [strain] (paper 30)
+  transient: 1.0             # discarded start [strain] (paper 2)
   sample_interval: 0.01      # strain between stress samples
   seeds: [1]                 # one initial configuration per (case, phi)
   snapshots: 2               # configurations stored per run file
   threads: 1                 # one core per run; -j2 runs two at once
-  block_strain: 0.25         # batch-means block length [strain]
+  block_strain: 0.5          # batch-means block length [strain]
   min_blocks: 4
   model:
     mu: 0.2                  # friction coefficient (paper)
     # kn not set: polysusp simulate's phi-dependent stiffness rule (sim.run.default_kn)
-  cost:                      # measured: ~5e-5 s per particle-step, 4000-7000 steps per strain
-    seconds_per_particle_step: 5.0e-5
+  cost:                      # measured CPU cost per particle-step and steps per strain
+    overhead_s: 10.0
+    seconds_per_particle_step: 2.0e-5
     steps_per_strain: 5000.0
 
 campaign:

@@ -96,3 +96,22 @@ def test_radius_sources_and_model_args():
         "file": "results/psd/normal_a0.20_N2000.nc"}
     args = cp.model_args({"mu": 0.2, "kn": None, "solver": "pcg"})
     assert args == "--mu 0.2 --solver pcg"
+
+
+def test_campaign_rules_functions():
+    from types import SimpleNamespace as W
+
+    rules = cp.CampaignRules({**CFG, "psd": {"n_particles": 100}})
+    wc = W(case="normal_a0.20", phi="0.60", seed="2")
+    assert rules.radius_input(wc) == {"radii": "results/psd/normal_a0.20.nc"}
+    p = rules.params(wc)
+    assert p["strain"] == 3.0 and p["radius_args"] == "--radii results/psd/normal_a0.20.nc"
+    assert rules.radius_input(W(case="mono", phi="0.50", seed="1")) == {}
+    r1 = rules.resources(wc, 1)
+    assert rules.resources(wc, 2)["mem_mb"] == 2 * r1["mem_mb"]
+    with pytest.raises(ValueError, match="not in the campaign"):
+        rules.job(W(case="mono", phi="0.45", seed="1"))
+    assert len(rules.dataset_files("rheology")()) == len(rules.run_files)
+    only_mono = cp.CampaignRules({"campaign": {"groups": [{"mono": True, "phi": [0.5]}]}})
+    with pytest.raises(ValueError, match="no runs for pair_distribution"):
+        only_mono.dataset_files("pair_distribution")(None)

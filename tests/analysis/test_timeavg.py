@@ -50,7 +50,7 @@ def test_transient_is_dropped_and_short_runs_shrink_blocks():
     st = block_average(x, strain, transient=1.0, block_strain=1.0, min_blocks=4)
     assert st.mean == pytest.approx(1.0)
     assert st.n_blocks == 4  # 2 strain of data, but at least 4 blocks
-    means, sizes = blocks(x, strain, 1.0, block_strain=0.5)
+    _means, sizes = blocks(x, strain, 1.0, block_strain=0.5)
     assert sizes.sum() == np.sum(strain >= 1.0)
 
 

@@ -1,17 +1,6 @@
 # Aggregation stage: run files -> results/datasets/{rheology,particle_stress,pair_distribution}.nc
 # (docs/design.md "Datasets"). Logic: polysusp.analysis.aggregate; run selections:
-# polysusp.analysis.campaign.dataset_runs.
-
-
-def dataset_run_files(dataset):
-    """Run files feeding one dataset (error at parse time if the campaign has none)."""
-    files = [job.path for job in _campaign.dataset_runs(SIM_JOBS, dataset, config)]
-    if not files:
-        print(f"polysusp: config error: the campaign has no runs for {dataset}.nc; add the "
-              f"cases of campaign.{dataset if dataset != 'rheology' else 'groups'}",
-              file=_sys.stderr)
-        _sys.exit(2)
-    return files
+# polysusp.analysis.campaign.CampaignRules.dataset_files.
 
 
 AGG_PARAMS = {
@@ -24,20 +13,20 @@ AGG_PARAMS = {
 rule aggregate_rheology:
     """Time averages with batch-means errors of every run: results/datasets/rheology.nc."""
     input:
-        runs=dataset_run_files("rheology"),
+        runs=CAMPAIGN.dataset_files("rheology"),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/rheology.nc", non_empty=True),
-    params:
-        **AGG_PARAMS,
-        cases=_campaign.cases_of(SIM_JOBS),
-        phis=sorted({job.phi for job in SIM_JOBS}),
     log:
         "results/logs/aggregate/rheology.log",
     threads: 1
     resources:
         mem_mb=2000,
         runtime=20,
+    params:
+        **AGG_PARAMS,
+        cases=_campaign.cases_of(SIM_JOBS),
+        phis=sorted({job.phi for job in SIM_JOBS}),
     script:
         "../scripts/aggregate_rheology.py"
 
@@ -45,18 +34,18 @@ rule aggregate_rheology:
 rule aggregate_particle_stress:
     """Per-particle stresslets vs radius (polydisperse + equivalent): particle_stress.nc."""
     input:
-        runs=dataset_run_files("particle_stress"),
+        runs=CAMPAIGN.dataset_files("particle_stress"),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/particle_stress.nc", non_empty=True),
-    params:
-        tier=config["tier"],
     log:
         "results/logs/aggregate/particle_stress.log",
     threads: 1
     resources:
         mem_mb=2000,
         runtime=10,
+    params:
+        tier=config["tier"],
     script:
         "../scripts/aggregate_particle_stress.py"
 
@@ -64,18 +53,18 @@ rule aggregate_particle_stress:
 rule aggregate_pair_distribution:
     """g_ij(x, y) of the bidisperse cases of one delta and phi: pair_distribution.nc."""
     input:
-        runs=dataset_run_files("pair_distribution"),
+        runs=CAMPAIGN.dataset_files("pair_distribution"),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/pair_distribution.nc", non_empty=True),
-    params:
-        tier=config["tier"],
     log:
         "results/logs/aggregate/pair_distribution.log",
     threads: 1
     resources:
         mem_mb=2000,
         runtime=10,
+    params:
+        tier=config["tier"],
     script:
         "../scripts/aggregate_pair_distribution.py"
 

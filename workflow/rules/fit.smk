@@ -11,14 +11,14 @@ rule fit_maron_pierce:
     output:
         nc=ensure("results/fits/maron_pierce.nc", non_empty=True),
         csv=ensure("results/fits/maron_pierce.csv", non_empty=True),
-    params:
-        min_points=config["campaign"].get("fit_min_points", 3),
     log:
         "results/logs/fit/maron_pierce.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        min_points=config["campaign"].get("fit_min_points", 3),
     script:
         "../scripts/fit_maron_pierce.py"
 
@@ -32,16 +32,16 @@ rule claims_table:
     output:
         csv=ensure("results/tables/claims.csv", non_empty=True),
         tex=ensure("results/tables/claims.tex", non_empty=True),
-    params:
-        phi=CLAIMS.get("phi", 0.6),
-        deltas=CLAIMS.get("deltas", [2, 3, 4]),
-        collapse_tolerance=CLAIMS.get("collapse_tolerance", 0.15),
     log:
         "results/logs/fit/claims.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        phi=CLAIMS.get("phi", 0.6),
+        deltas=CLAIMS.get("deltas", [2, 3, 4]),
+        collapse_tolerance=CLAIMS.get("collapse_tolerance", 0.15),
     script:
         "../scripts/claims_table.py"
 

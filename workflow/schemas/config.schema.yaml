@@ -215,12 +215,12 @@ properties:
             description: Start-up time of a run (imports, initial packing) [s].
             type: number
             minimum: 0
-            default: 20.0
+            default: 10.0
           seconds_per_particle_step:
-            description: Wall time per particle per time step on one core [s].
+            description: CPU time per particle per time step on one core [s] (measured 1e-5 to 2.2e-5).
             type: number
             exclusiveMinimum: 0
-            default: 5.0e-5
+            default: 2.0e-5
           steps_per_strain:
             description: Adaptive time steps per strain unit in dense suspensions.
             type: number

@@ -52,8 +52,8 @@ SIMULATION_DEFAULTS = {
     "min_blocks": 4,
     "model": {"mu": 0.2, "tc": 1.0e-3, "disp_max": 1.0e-3, "solver": "pcg"},
     "cost": {
-        "overhead_s": 20.0,
-        "seconds_per_particle_step": 5.0e-5,
+        "overhead_s": 10.0,
+        "seconds_per_particle_step": 2.0e-5,
         "steps_per_strain": 5000.0,
         "safety": 2.0,
         "mem_base_mb": 600.0,
@@ -335,3 +335,70 @@ def dataset_runs(jobs: list[Job], dataset: str, config: dict) -> list[Job]:
             and parse_case(j.case)["delta"] == delta
         ]
     raise UserError(f"unknown dataset {dataset!r}; use rheology, particle_stress or pair_distribution")
+
+
+class CampaignRules:
+    """What the Snakemake rules of the simulate/aggregate stages ask of the campaign.
+
+    Built once from the config; its methods are the rules' input, params and resources
+    functions (taking Snakemake's ``wildcards``), so no logic lives in the .smk files.
+    """
+
+    def __init__(self, config: dict):
+        self.config = config
+        self.sim = simulation_settings(config)
+        self.jobs = expand_campaign(config)
+        self.index = job_index(self.jobs)
+        self.psd_n = int((config.get("psd") or {}).get("n_particles", 1000))
+
+    @property
+    def run_files(self) -> list[str]:
+        return [j.path for j in self.jobs]
+
+    def job(self, wildcards) -> Job:
+        """The job named by the wildcards ``case``, ``phi``, ``seed``."""
+        key = (wildcards.case, wildcards.phi, int(wildcards.seed))
+        if key not in self.index:
+            raise ValueError(f"run case={key[0]} phi={key[1]} seed={key[2]} is not in the "
+                             "campaign (config campaign.groups)")
+        return self.index[key]
+
+    def radius_input(self, wildcards) -> dict:
+        """``{"radii": psd file}`` for polydisperse/equivalent cases, else ``{}``."""
+        j = self.job(wildcards)
+        src = radius_source(j.case, j.n_particles, self.psd_n)
+        return {"radii": src["file"]} if "file" in src else {}
+
+    def params(self, wildcards) -> dict:
+        """Every value the ``polysusp simulate`` command of the job uses."""
+        j = self.job(wildcards)
+        src = radius_source(j.case, j.n_particles, self.psd_n)
+        return {
+            "radius_args": src.get("args") or f"--radii {src['file']}",
+            "n_particles": j.n_particles,
+            "strain": j.strain,
+            "transient": j.transient,
+            "sample_interval": self.sim["sample_interval"],
+            "snapshots": self.sim["snapshots"],
+            "checkpoint_every": self.sim["checkpoint_every"],
+            "model_args": model_args(self.sim["model"]),
+        }
+
+    def resources(self, wildcards, attempt: int = 1) -> dict:
+        """``runtime`` [min] and ``mem_mb`` of the job, scaled by the attempt number."""
+        j = self.job(wildcards)
+        res = estimate_resources(j.n_particles, j.strain, self.sim["cost"], self.sim["threads"])
+        return {k: v * int(attempt) for k, v in res.items()}
+
+    def dataset_files(self, dataset: str):
+        """Input function: run files of one dataset; ValueError (only if needed) if none."""
+
+        def runs(wildcards=None):
+            files = [j.path for j in dataset_runs(self.jobs, dataset, self.config)]
+            if not files:
+                where = "groups" if dataset == "rheology" else dataset
+                raise ValueError(f"the campaign has no runs for {dataset}.nc; add its cases "
+                                 f"(campaign.{where})")
+            return files
+
+        return runs

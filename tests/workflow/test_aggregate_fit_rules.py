@@ -1,0 +1,99 @@
+"""Rules aggregate_*, fit_maron_pierce and claims_table on synthetic run files.
+
+The run files of a small campaign are written with polysusp.analysis.synthetic (known
+Maron-Pierce phi_m per case) where rule `simulate` would put them, after the package sources, so
+Snakemake takes them as up to date and runs only the aggregation and fit rules (checked).
+"""
+
+import csv
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from polysusp.analysis.campaign import expand_campaign
+from polysusp.analysis.synthetic import synthetic_phi_m, write_synthetic_run
+
+from .conftest import TINY_PSD, run_snakemake
+
+pytestmark = pytest.mark.workflow
+
+CONFIG = {
+    "psd": TINY_PSD,
+    "simulation": {"n_particles": 24, "strain": 4.0, "transient": 1.0, "seeds": [1, 2],
+                   "block_strain": 0.5},
+    "campaign": {
+        "groups": [
+            {"name": "zeta", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.35, 0.65]},
+             "phi": [0.60]},
+            {"name": "collapse", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
+             "phi": [0.45, 0.50, 0.55, 0.60]},
+            {"name": "poly", "normal": {"alpha": [0.20]}, "equivalent": True,
+             "phi": [0.55, 0.60]},
+        ],
+        "claims": {"deltas": [2]},
+    },
+}
+TARGETS = ["results/datasets/rheology.nc", "results/datasets/particle_stress.nc",
+           "results/datasets/pair_distribution.nc", "results/fits/maron_pierce.csv",
+           "results/tables/claims.csv", "results/tables/claims.tex"]
+RULES = ["aggregate_rheology", "aggregate_particle_stress", "aggregate_pair_distribution",
+         "fit_maron_pierce", "claims_table"]
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("aggregate")
+    jobs = expand_campaign(CONFIG)
+    for job in jobs:
+        write_synthetic_run(tmp / job.path, job.case, job.phi, job.seed,
+                            n_particles=job.n_particles, strain=job.strain,
+                            transient=job.transient, noise=0.05)
+    proc = run_snakemake(tmp, CONFIG, TARGETS)
+    return tmp, jobs, proc.stdout + proc.stderr
+
+
+def test_only_the_analysis_rules_ran(workdir):
+    out = workdir[2]
+    assert "rule simulate" not in out
+    for rule in RULES:
+        assert f"rule {rule}:" in out
+
+
+def test_rheology_dataset(workdir):
+    tmp, jobs, _ = workdir
+    with xr.open_dataset(tmp / "results/datasets/rheology.nc") as ds:
+        assert ds.attrs["tier"] == "smoke"
+        assert set(ds["case"].values) == {j.case for j in jobs}
+        assert list(ds["phi"].values) == [0.45, 0.50, 0.55, 0.60]
+        assert int(ds["mask"].sum()) == len({(j.case, j.phi) for j in jobs})
+        assert not bool(ds["mask"].sel(case="bi_d2_z0.35", phi=0.45))
+        assert np.isnan(float(ds["eta_r"].sel(case="bi_d2_z0.35", phi=0.45)))
+        assert ds.sizes["seed"] == 2
+
+
+def test_fits_and_claims(workdir):
+    tmp, _, _ = workdir
+    with xr.open_dataset(tmp / "results/fits/maron_pierce.nc") as fits:
+        for case in ("mono", "bi_d2_z0.65"):
+            f = fits.sel(case=case)
+            assert abs(float(f["phi_m"]) - synthetic_phi_m(case)) < 4 * float(f["phi_m_err"]) + 1e-4
+    with open(tmp / "results/fits/maron_pierce.csv") as fh:
+        rows = {r["case"]: r for r in csv.DictReader(fh)}
+    assert float(rows["mono"]["phi_m"]) == pytest.approx(0.62, abs=0.005)
+    with open(tmp / "results/tables/claims.csv") as fh:
+        claims = list(csv.DictReader(fh))
+    assert {"claim", "paper_value", "our_value", "error", "agrees"} <= set(claims[0])
+    assert any(r["claim"].startswith("zeta at the eta_r minimum, delta=2") for r in claims)
+    assert (tmp / "results/tables/claims.tex").read_text().startswith(r"\begin{tabular}")
+    assert (tmp / "results/logs/fit/claims.log").exists()
+
+
+def test_particle_stress_and_pair_distribution(workdir):
+    tmp, _, _ = workdir
+    with xr.open_dataset(tmp / "results/datasets/particle_stress.nc") as ps:
+        assert set(ps["case"].values) == {"normal_a0.20", "eqbi_normal_a0.20"}
+        assert ps.attrs["phi"] == 0.6 and ps.sizes["particle"] == 48
+    with xr.open_dataset(tmp / "results/datasets/pair_distribution.nc") as pd:
+        assert set(pd["case"].values) == {"bi_d2_z0.35", "bi_d2_z0.65"}
+        assert pd["g"].dims == ("case", "pair", "x", "y")
