@@ -3,7 +3,7 @@
 Needs a running cluster and snakemake-executor-plugin-slurm; installs nothing. On a machine with
 root and the Debian packages, ``bash .ci/slurm-up.sh`` starts a single-node cluster on localhost
 (``.ci/run`` does that in CI) and ``bash .ci/slurm-down.sh`` stops it. Without a cluster the
-test is skipped with the reason.
+test is skipped with the reason (it fails instead when ``POLYSUSP_REQUIRE_SLURM=1``, as in CI).
 
 The run uses the repository's workflow profile ``workflow/profiles/slurm`` plus what a user of
 a cluster without accounting database adds on the command line: the partition
@@ -17,6 +17,7 @@ for, and the job ids match the plugin's per-job log files.
 from __future__ import annotations
 
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -58,7 +59,7 @@ def _cluster_problem() -> str | None:
     except ImportError:
         return "snakemake-executor-plugin-slurm is not installed (pip install 'polysusp[slurm]')"
     try:
-        proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True,
+        proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True, check=False,
                               timeout=15)
     except subprocess.TimeoutExpired:
         return "sinfo did not answer within 15 s (no SLURM controller reachable)"
@@ -113,6 +114,8 @@ def _merge(base: dict, top: dict) -> dict:
 @pytest.fixture(scope="module")
 def cluster():
     problem = _cluster_problem()
+    if problem and os.environ.get("POLYSUSP_REQUIRE_SLURM") == "1":  # CI started a cluster
+        pytest.fail(f"POLYSUSP_REQUIRE_SLURM=1 but {problem}")
     if problem:
         pytest.skip(f"SLURM test skipped: {problem}")
     return {"partition": _default_partition()}
@@ -135,7 +138,8 @@ def test_smoke_jobs_run_through_slurm(cluster, tmp_path):
         "results/datasets/rheology.nc",
         "--configfile", str(REPO / "config" / "smoke.yaml"), str(cfg),
     ]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S + 60)
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False,
+                          timeout=TIMEOUT_S + 60)
     log = proc.stdout + proc.stderr
     if proc.returncode == 124:
         pytest.fail(f"snakemake under SLURM did not finish in {TIMEOUT_S} s:\n{log[-3000:]}")
