@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from polysusp.errors import UserError
 from polysusp.psd import moments, sample_psd, sampling
@@ -90,3 +92,24 @@ def test_n2000():
 def test_bad_input(kwargs):
     with pytest.raises(UserError):
         sample_psd(**{"candidates": 5, **kwargs})
+
+
+def test_largest_alpha_boundaries():
+    """2 % truncated mass: normal up to alpha = 0.258, log-normal up to 0.305."""
+    sampling.make_grid("normal", 0.25)
+    sampling.make_grid("lognormal", 0.30)
+    for family, alpha in (("normal", 0.26), ("lognormal", 0.31)):
+        with pytest.raises(UserError, match="too large"):
+            sampling.make_grid(family, alpha)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.sampled_from(["normal", "lognormal"]), st.floats(0.02, 0.25), st.integers(0, 2**32 - 1),
+       st.integers(2, 300))
+def test_properties(family, alpha, seed, n):
+    ds = sample_psd(family, alpha, n=n, candidates=3, seed=seed)
+    r = ds.radius.values
+    assert r.shape == (n,) and r.max() / r.min() <= 4.0 + 1e-12
+    assert np.allclose(r * 100, np.rint(r * 100), atol=1e-9)
+    assert 0 <= ds.attrs["candidate_index"] < 3
+    assert np.array_equal(r, sample_psd(family, alpha, n=n, candidates=3, seed=seed).radius.values)

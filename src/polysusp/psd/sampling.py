@@ -12,7 +12,7 @@ Recipe (all lengths in units of <a>):
    distribution (inverse-cdf sampling of a uniform variate restricted to
    ``[F(a_lo), F(a_hi)]``, i.e. exactly "resample outside the window"). An ``alpha`` whose
    window cuts away more than ``max_truncated_mass`` (2 %) of the distribution is refused
-   as too large for the truncation (normal alpha >= 0.3, log-normal alpha >= 0.35).
+   as too large for the truncation (normal alpha > 0.258, log-normal alpha > 0.305).
 2. **Resolution.** Each radius is rounded to the nearest multiple of ``resolution`` (0.01),
    then clipped to the window snapped inwards to that grid, so ``a_max/a_min <= r`` holds
    exactly after rounding.
