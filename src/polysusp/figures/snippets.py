@@ -198,9 +198,11 @@ def scorecard_tex(claims: pd.DataFrame) -> str:
 
 def highlights_tex(rheology: xr.Dataset, fits: xr.Dataset) -> str:
     """Macros of a few headline numbers: ``\\PhiMMono`` (+ ``Err``), ``\\PhiMax`` (largest
-    simulated phi) and ``\\EtaMonoMax`` (monodisperse eta_r there), ``--`` where missing."""
+    simulated phi) and ``\\EtaMonoMax`` (monodisperse eta_r there), ``--`` where missing;
+    ``\\ErrorMethod``, the dataset's statement of how error bars are computed."""
     macros = {"PhiMMono": "--", "PhiMMonoErr": "--", "PhiMax": "--", "EtaMonoMax": "--",
-              "EtaMonoMaxErr": "--", "DatasetTier": tex_escape(rheology.attrs.get("tier", "?"))}
+              "EtaMonoMaxErr": "--", "DatasetTier": tex_escape(rheology.attrs.get("tier", "?")),
+              "ErrorMethod": tex_escape(rheology.attrs.get("error_method", "not recorded"))}
     if "mono" in fits["case"].values:
         macros["PhiMMono"] = f"{float(fits['phi_m'].sel(case='mono')):.3f}"
         if "phi_m_err" in fits:
