@@ -143,6 +143,14 @@ def test_bad_options_give_one_line(tmp_path, capsys, args, message):
     assert not out.exists()
 
 
+def test_unwritable_output_fails_before_running(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    assert simulate("--mono", "--n", 10, "--phi", 0.3, "--strain", 1, "--transient", 0.5,
+                    "-o", blocker / "sub" / "r.nc") == 2
+    assert "cannot write to" in capsys.readouterr().err
+
+
 def test_bad_radius_files(tmp_path, capsys):
     bad = tmp_path / "bad.txt"
     bad.write_text("1.0\n-0.5\n1.2\n")

@@ -34,6 +34,7 @@ import hashlib
 import math
 import signal
 import sys
+import tempfile
 import threading
 import time
 import warnings
@@ -323,10 +324,26 @@ def _write_final_config(spec: RunSpec, engine, path):
     """The final configuration in LF_DEM format (its ``disp`` is the Lees-Edwards offset)."""
     from . import io as sim_io
 
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
     a, box = np.asarray(engine.a), tuple(float(b) for b in engine.box)
     phi = float(np.sum(4.0 / 3.0 * math.pi * a**3) / np.prod(box))
     sim_io.write_lfdem_config(path, np.asarray(engine.x), a, box, phi,
                               disp=float(getattr(engine, "s_le", 0.0)))
+
+
+def _check_writable(*paths):
+    """Fail early (UserError) if an output directory cannot be created or written."""
+    for path in paths:
+        if path is None:
+            continue
+        d = Path(path).parent
+        try:
+            d.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryFile(dir=d):
+                pass
+        except OSError as exc:
+            raise UserError(f"cannot write to {d} (for {Path(path).name}): {exc.strerror}; "
+                            f"choose another output location.") from None
 
 
 def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool = False,
@@ -342,6 +359,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     stream = stream if stream is not None else sys.stderr
     if engine_cls is None:
         from .engine import Engine as engine_cls
+    _check_writable(out_path, ckpt, spec.write_config)
 
     payload = read_checkpoint(ckpt) if resume else None
     if payload is not None and payload.get("fingerprint") != spec.fingerprint():
