@@ -119,3 +119,14 @@ def test_missing_variable_is_a_user_error(tmp_path):
     ds.to_netcdf(q)
     with pytest.raises(UserError, match="lacks Pi"):
         ag.build_rheology([str(q)])
+
+
+def test_realised_zeta_of_small_bidisperse_samples():
+    from polysusp.analysis.aggregate import case_coords
+
+    r = synthetic_radii("bi_d4_z0.15", 24)  # one large sphere among 24
+    c = case_coords("bi_d4_z0.15", r)
+    assert c["zeta"] == 0.15
+    big = r.max()
+    assert c["zeta_realised"] == pytest.approx(big**3 / np.sum(r**3))
+    assert np.isnan(case_coords("mono", np.ones(5))["zeta_realised"])

@@ -64,17 +64,23 @@ def radius_moments(radii: np.ndarray) -> dict[str, float]:
 
 
 def case_coords(case: str, radii: np.ndarray) -> dict[str, object]:
-    """Coordinates describing a case: family, delta, zeta, alpha, skewness, n_particles.
+    """Coordinates describing a case: family, delta, zeta, zeta_realised, alpha, skewness, N.
 
     delta and zeta come from the name (bidisperse) or from the two radii (equivalent
-    bidisperse); alpha is nominal for the polydisperse families and realised otherwise;
-    skewness is always realised from the radii. NaN where not applicable.
+    bidisperse); ``zeta_realised`` is the large-particle volume fraction of the actual radii
+    (integer particle numbers shift it at small N); alpha is nominal for the polydisperse
+    families and realised otherwise; skewness is realised. NaN where not applicable.
     """
     info = parse_case(case)
     fam = info["family"]
     mom = radius_moments(radii)
-    out = {"family": fam, "delta": np.nan, "zeta": np.nan, "alpha": mom["alpha"],
-           "skewness": mom["skewness"], "n_particles": float(len(radii))}
+    out = {"family": fam, "delta": np.nan, "zeta": np.nan, "zeta_realised": np.nan,
+           "alpha": mom["alpha"], "skewness": mom["skewness"], "n_particles": float(len(radii))}
+    r = np.asarray(radii, float)
+    a_s, a_l = r.min(), r.max()
+    if fam in ("bidisperse", "eqbi_normal", "eqbi_lognormal"):
+        large = r > 0.5 * (a_s + a_l)
+        out["zeta_realised"] = float(np.sum(r[large] ** 3) / np.sum(r**3))
     if fam == "mono":
         out.update(delta=1.0, alpha=0.0)
     elif fam == "bidisperse":
@@ -82,11 +88,8 @@ def case_coords(case: str, radii: np.ndarray) -> dict[str, object]:
     else:
         out["alpha"] = info["alpha"]
         if fam.startswith("eqbi_"):
-            r = np.asarray(radii, float)
-            a_s, a_l = r.min(), r.max()
-            large = r > 0.5 * (a_s + a_l)
             out["delta"] = float(a_l / a_s)
-            out["zeta"] = float(np.sum(r[large] ** 3) / np.sum(r**3))
+            out["zeta"] = out["zeta_realised"]
     return out
 
 
@@ -180,12 +183,13 @@ def build_rheology(
     data["n_blocks"] = _var(nblk, ("case", "phi"), "", "1", "number of pooled blocks")
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
     cc = {}
-    fill = {"family": "", "delta": np.nan, "zeta": np.nan, "alpha": np.nan,
-            "skewness": np.nan, "n_particles": np.nan}
-    units = {"family": "", "delta": "1", "zeta": "1", "alpha": "1", "skewness": "1",
-             "n_particles": "1"}
+    fill = {"family": "", "delta": np.nan, "zeta": np.nan, "zeta_realised": np.nan,
+            "alpha": np.nan, "skewness": np.nan, "n_particles": np.nan}
+    units = {"family": "", "delta": "1", "zeta": "1", "zeta_realised": "1", "alpha": "1",
+             "skewness": "1", "n_particles": "1"}
     longs = {"family": "case family", "delta": "size ratio a_l/a_s",
              "zeta": "large-particle volume fraction phi_l/phi",
+             "zeta_realised": "phi_l/phi of the simulated radii",
              "alpha": "polydispersity std(a)/<a>", "skewness": "skewness of radii",
              "n_particles": "number of particles"}
     for key in fill:

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
+from scipy.signal import lfilter
 
 from .campaign import parse_case
 
@@ -105,11 +106,8 @@ def synthetic_radii(case: str, n: int, seed: int = 0) -> np.ndarray:
 def _ar1(rng: np.random.Generator, n: int, rho: float) -> np.ndarray:
     """Unit-variance stationary AR(1) series of length n with lag-1 correlation rho."""
     e = rng.standard_normal(n) * math.sqrt(1.0 - rho * rho)
-    x = np.empty(n)
-    x[0] = rng.standard_normal()
-    for i in range(1, n):
-        x[i] = rho * x[i - 1] + e[i]
-    return x
+    e[0] = rng.standard_normal()
+    return lfilter([1.0], [1.0, -rho], e)
 
 
 def _ideal_pair_counts(radii, phi, n_samples, hx, slab_half):

@@ -1,0 +1,129 @@
+"""Commands of the analysis stage (the workflow rules call the same functions).
+
+* ``polysusp campaign CONFIG...``: the job grid of merged config files, with the cost estimate.
+* ``polysusp aggregate {rheology,particle-stress,pair-distribution} OUT.nc RUN.nc...``.
+* ``polysusp fit RHEOLOGY.nc --nc OUT.nc --csv OUT.csv``: Maron-Pierce fits.
+* ``polysusp claims RHEOLOGY.nc FITS.nc --csv OUT.csv --tex OUT.tex``: the claims table.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+
+from ..errors import UserError
+
+
+def _merge(base: dict, over: dict) -> dict:
+    """Recursive dict merge as Snakemake does for --configfile (lists are replaced)."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def _load_configs(paths: list[str]) -> dict:
+    import yaml
+
+    cfg: dict = {}
+    for p in paths:
+        if not Path(p).is_file():
+            raise UserError(f"config file {p} does not exist")
+        with open(p) as fh:
+            cfg = _merge(cfg, yaml.safe_load(fh) or {})
+    return cfg
+
+
+def _campaign(args) -> int:
+    from . import campaign as cp
+
+    cfg = _load_configs(args.configs)
+    jobs = cp.expand_campaign(cfg)
+    sim = cp.simulation_settings(cfg)
+    cost = sim["cost"]
+    secs = [cost["overhead_s"] + j.n_particles * j.strain * cost["steps_per_strain"]
+            * cost["seconds_per_particle_step"] for j in jobs]
+    fams = Counter(cp.parse_case(c)["family"] for c in cp.cases_of(jobs))
+    print(f"tier {cfg.get('tier', '?')}: {len(jobs)} runs, {len(cp.cases_of(jobs))} cases "
+          f"({', '.join(f'{n} {f}' for f, n in sorted(fams.items()))})")
+    print(f"N {sorted({j.n_particles for j in jobs})}, strain {sorted({j.strain for j in jobs})},"
+          f" seeds {sorted({j.seed for j in jobs})}, phi {sorted({j.phi for j in jobs})}")
+    core_h = sum(secs) / 3600.0
+    print(f"estimated cost: {core_h:.2f} core-hours, {core_h / args.cores:.2f} h on "
+          f"{args.cores} cores (cost model simulation.cost, no safety factor)")
+    if args.list:
+        for j, s in zip(jobs, secs):
+            print(f"{j.path}\tN={j.n_particles}\tstrain={j.strain:g}\t~{s / 60:.1f} min")
+    return 0
+
+
+def _aggregate(args) -> int:
+    from . import aggregate as ag
+
+    build = {"rheology": ag.build_rheology, "particle-stress": ag.build_particle_stress,
+             "pair-distribution": ag.build_pair_distribution}[args.dataset]
+    ds = build(list(args.runs), tier=args.tier)
+    ag.write_dataset(ds, args.output)
+    print(f"wrote {args.output} ({dict(ds.sizes)})")
+    return 0
+
+
+def _fit(args) -> int:
+    import xarray as xr
+
+    from .fitting import fit_rheology, write_fits
+
+    with xr.open_dataset(args.rheology) as rheo:
+        fits = fit_rheology(rheo.load(), min_points=args.min_points, source=args.rheology)
+    write_fits(fits, args.nc, args.csv)
+    print(f"wrote {args.nc}, {args.csv}; collapse RMS ln residual "
+          f"{fits.attrs['collapse_rms_log_residual']:.3g}")
+    return 0
+
+
+def _claims(args) -> int:
+    import xarray as xr
+
+    from .claims import claims_table, write_claims
+
+    with xr.open_dataset(args.rheology) as rheo, xr.open_dataset(args.fits) as fits:
+        rows = claims_table(rheo.load(), fits.load(), phi=args.phi)
+    write_claims(rows, args.csv, args.tex)
+    for r in rows:
+        print(f"{r['agrees']:>4}  {r['claim']}: ours {r['our_value']:.3g} "
+              f"(paper {r['paper_value']})")
+    return 0
+
+
+def register(subparsers) -> None:
+    """Add ``campaign``, ``aggregate``, ``fit`` and ``claims``."""
+    p = subparsers.add_parser("campaign", help="list the runs of a campaign and their cost",
+                              description="Expand config files (later ones override earlier "
+                                          "ones, as with snakemake --configfile) into runs.")
+    p.add_argument("configs", nargs="+", help="config files, e.g. config/config.yaml "
+                                              "config/paper.yaml")
+    p.add_argument("--cores", type=int, default=2, help="cores for the wall-time estimate (2)")
+    p.add_argument("--list", action="store_true", help="print every run")
+    p.set_defaults(func=_campaign)
+
+    p = subparsers.add_parser("aggregate", help="run files -> one dataset (netCDF)")
+    p.add_argument("dataset", choices=("rheology", "particle-stress", "pair-distribution"))
+    p.add_argument("output", help="dataset file to write")
+    p.add_argument("runs", nargs="+", help="run files .../case~C/phi~P/seed~S.nc")
+    p.add_argument("--tier", default="unknown", help="tier recorded in the dataset")
+    p.set_defaults(func=_aggregate)
+
+    p = subparsers.add_parser("fit", help="Maron-Pierce fits of a rheology dataset")
+    p.add_argument("rheology")
+    p.add_argument("--nc", required=True, help="fits netCDF to write")
+    p.add_argument("--csv", required=True, help="fits CSV to write")
+    p.add_argument("--min-points", type=int, default=3, help="fewest phi per fit (3)")
+    p.set_defaults(func=_fit)
+
+    p = subparsers.add_parser("claims", help="the paper's statements checked on our data")
+    p.add_argument("rheology")
+    p.add_argument("fits")
+    p.add_argument("--csv", required=True)
+    p.add_argument("--tex", required=True)
+    p.add_argument("--phi", type=float, default=0.6, help="phi of the reductions (0.6)")
+    p.set_defaults(func=_claims)
