@@ -45,9 +45,9 @@ def run_case(name, transient, measure, params, seed=1):
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     ds, steps = eng.strain - s0, eng.n_steps - n0
     smp = eng.sample()
-    return dict(case=name, N=n, phi=phi, steps_per_strain=steps / ds, ms_per_step=1e3 * wall / steps,
-                cpu_s_per_strain=cpu / ds, wall_s_per_strain=wall / ds, lfdem_cpu_s=ref,
-                iters=float(np.mean(iters)), eta_r=smp.eta_r, max_overlap=smp.max_overlap)
+    return {"case": name, "N": n, "phi": phi, "steps_per_strain": steps / ds, "ms_per_step": 1e3 * wall / steps,
+                "cpu_s_per_strain": cpu / ds, "wall_s_per_strain": wall / ds, "lfdem_cpu_s": ref,
+                "iters": float(np.mean(iters)), "eta_r": smp.eta_r, "max_overlap": smp.max_overlap}
 
 
 def main():

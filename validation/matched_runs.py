@@ -13,12 +13,12 @@ import argparse
 import time
 
 import numpy as np
+from validate_lfdem_reference import block_mean
 
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
 from polysusp.sim.params import ModelParams
-from validate_lfdem_reference import block_mean  # noqa: E402  (same folder)
 
 
 def run(x, a, box, params, strain):

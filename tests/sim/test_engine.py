@@ -24,12 +24,12 @@ def _static_engine(**kw):
 @pytest.mark.parametrize(
     "kw,expected",
     [
-        (dict(sd_coeff=1e-12, rot_stresslet="lfdem"), (4.627412, -0.104059, -0.063103, 0.115407)),
-        (dict(sd_coeff=1e-12, rot_stresslet="jeffrey"), (4.635871, -0.104895, -0.063699, 0.115407)),
-        (dict(sd_coeff=1.0, rot_stresslet="lfdem"), (5.202705, -0.044950, -0.084948, 0.088077)),
-        (dict(sd_coeff=1.0, rot_stresslet="jeffrey"), (5.207412, -0.045204, -0.085770, 0.088077)),
-        (dict(sd_coeff=1.0, lubrication="normal"), (3.619742, 0.008019, -0.182177, 0.072505)),
-        (dict(sd_coeff=1e-12, lubrication="normal"), (2.411689, 0.059422, -0.232465, 0.093890)),
+        ({"sd_coeff": 1e-12, "rot_stresslet": "lfdem"}, (4.627412, -0.104059, -0.063103, 0.115407)),
+        ({"sd_coeff": 1e-12, "rot_stresslet": "jeffrey"}, (4.635871, -0.104895, -0.063699, 0.115407)),
+        ({"sd_coeff": 1.0, "rot_stresslet": "lfdem"}, (5.202705, -0.044950, -0.084948, 0.088077)),
+        ({"sd_coeff": 1.0, "rot_stresslet": "jeffrey"}, (5.207412, -0.045204, -0.085770, 0.088077)),
+        ({"sd_coeff": 1.0, "lubrication": "normal"}, (3.619742, 0.008019, -0.182177, 0.072505)),
+        ({"sd_coeff": 1e-12, "lubrication": "normal"}, (2.411689, 0.059422, -0.232465, 0.093890)),
     ],
 )
 def test_static_check_against_lfdem(kw, expected):

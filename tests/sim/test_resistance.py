@@ -5,8 +5,15 @@ import pytest
 
 from polysusp.sim.geometry import CONTACT, LUB
 from polysusp.sim.resistance import assemble
-from polysusp.sim.solver import (adjacency, block_inverses, matvec, matvec_parallel, pcg,
-                                 solve_direct, to_sparse)
+from polysusp.sim.solver import (
+    adjacency,
+    block_inverses,
+    matvec,
+    matvec_parallel,
+    pcg,
+    solve_direct,
+    to_sparse,
+)
 
 
 def _two_sphere_system(ai, aj, n, kind=LUB, lam_one=True, sd=0.0, gap=None):
@@ -39,7 +46,7 @@ RADII = [(1.0, 1.0), (1.0, 2.0), (1.0, 4.0), (2.0, 1.0)]
 @pytest.mark.parametrize("ai,aj", RADII)
 def test_pair_block_symmetric_psd_with_null_space_7(ai, aj):
     rng = np.random.default_rng(1)
-    R, _, s, n = _two_sphere_system(ai, aj, rng.normal(size=3))
+    R, _, _s, _n = _two_sphere_system(ai, aj, rng.normal(size=3))
     assert np.allclose(R, R.T, atol=1e-13)
     ev = np.linalg.eigvalsh(R)
     assert ev.min() > -1e-12 * ev.max()
@@ -66,7 +73,7 @@ def test_rigid_motions_are_annihilated_and_strain_forcing_is_minus_affine_resist
 
 
 def test_affine_sign_check_pushes_apart_on_compressional_axis():
-    R, b, s, n = _two_sphere_system(1.0, 1.0, [1.0, -1.0, 0.0])
+    _R, b, _s, n = _two_sphere_system(1.0, 1.0, [1.0, -1.0, 0.0])
     F_i = b[:3]
     assert np.dot(F_i, n) < 0  # pushes i away from j
 

@@ -53,8 +53,7 @@ def increment_stretch(xi, xi0, in_contact, pi, pj, a, nvec, dvec, V, W, dt):
         xi[p, 1] = xi0[p, 1] + dt * vy
         xi[p, 2] = xi0[p, 2] + dt * vz
         v = math.sqrt(vx * vx + vy * vy + vz * vz)
-        if v > vmax:
-            vmax = v
+        vmax = max(vmax, v)
     return vmax
 
 

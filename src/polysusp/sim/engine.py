@@ -301,7 +301,7 @@ class Engine:
         }
 
     @classmethod
-    def from_state(cls, d: dict, params: ModelParams, threads: int = 1) -> "Engine":
+    def from_state(cls, d: dict, params: ModelParams, threads: int = 1) -> Engine:
         """Rebuild an engine from :meth:`get_state` output, identical to the original."""
         eng = cls.__new__(cls)
         eng._setup(d["x"], d["a"], d["box"], params, d["strain"], threads)

@@ -112,7 +112,6 @@ def particle_stresslets(a, pi, pj, active, n_active, kind, nvec, dvec, gap, xi, 
             _add_sym(S_con, j, aj / s, dx, dyy, dz, fx, fy, fz)
             rel = ov / abar
             sum_ov += rel
-            if rel > max_ov:
-                max_ov = rel
+            max_ov = max(max_ov, rel)
             n_c += 1
     return max_ov, sum_ov, n_c
