@@ -62,13 +62,15 @@ paper:
   check_captions: true       # pdftotext must find every caption in the PDF
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: every case a figure needs at N = 200 and 3 strain (1 discarded), 1 seed:
+# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed:
 # 82 runs. Estimated (not measured end to end) from the measured CPU cost of polysusp
-# simulate (1e-5 to 2.2e-5 s per particle-step, 2500-7000 steps per strain): ~70 s per run,
-# ~1.6 core-hours in all, i.e. about 50 min with `snakemake -j2` on an otherwise idle machine.
+# simulate (1e-5 to 2.2e-5 s per particle-step, 2500-7000 steps per strain): ~90 s per run,
+# ~2 core-hours in all, i.e. about an hour with `snakemake -j2` on an otherwise idle machine
+# (`polysusp campaign config/config.yaml` prints the estimate). Stress correlation time
+# measured at phi = 0.56: ~0.16 strain, so 0.5-strain blocks are nearly independent.
 simulation:
   n_particles: 200           # smallest N at which delta = 4 packs to phi = 0.6
-  strain: 3.0                # run length [strain] (paper 30)
+  strain: 4.0                # run length [strain] (paper 30)
   transient: 1.0             # discarded start [strain] (paper 2)
   sample_interval: 0.01      # strain between stress samples
   seeds: [1]                 # one initial configuration per (case, phi)

@@ -130,3 +130,10 @@ def test_realised_zeta_of_small_bidisperse_samples():
     big = r.max()
     assert c["zeta_realised"] == pytest.approx(big**3 / np.sum(r**3))
     assert np.isnan(case_coords("mono", np.ones(5))["zeta_realised"])
+
+
+def test_correlation_time_is_reported(rheo):
+    # synthetic series: AR(1) with tau = 0.05 strain sampled every 0.01 -> tau_int ~ 0.05
+    tau = rheo["eta_r_tau"].sel(case="mono", phi=0.6)
+    assert 0.02 < float(tau) < 0.09
+    assert np.isnan(rheo["eta_r_tau"].sel(case="mono", phi=0.54))

@@ -64,3 +64,17 @@ def test_pooling_over_seeds_weights_by_samples():
 def test_too_few_samples_is_a_user_error():
     with pytest.raises(UserError):
         block_average(np.ones(5), np.arange(5) * 0.1, transient=10.0)
+
+
+def test_autocorrelation_strain_of_ar1():
+    """tau_int of AR(1) = dt (1 + rho) / (2 (1 - rho)) (within 15 % for 20000 samples)."""
+    from polysusp.analysis.timeavg import autocorrelation_strain
+
+    rng = np.random.default_rng(5)
+    rho, dt = 0.9, 0.01
+    x = _ar1(rng, 20000, rho)
+    s = np.arange(x.size) * dt
+    tau = autocorrelation_strain(x, s, transient=0.0)
+    assert tau == pytest.approx(dt * (1 + rho) / (2 * (1 - rho)), rel=0.15)
+    white = autocorrelation_strain(rng.standard_normal(20000), s, 0.0)
+    assert white == pytest.approx(0.5 * dt, rel=0.2)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +20,7 @@ import xarray as xr
 from ..errors import UserError
 from . import pairdist
 from .campaign import parse_case
-from .timeavg import ERROR_METHOD, blocks, pooled_stats
+from .timeavg import ERROR_METHOD, autocorrelation_strain, blocks, pooled_stats
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
 PARTS = ("", "_hyd", "_con")
@@ -135,6 +136,7 @@ def build_rheology(
     blocks_of: dict[tuple[str, int, int], list] = {}
     seed_vals = {n: np.full((nc, npf, ns), np.nan) for n in names}
     seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
+    tau = np.full((nc, npf, ns), np.nan)
     coords: dict[str, dict] = {}
     for (case, phi, seed), ds in zip(keys, runs):
         t = float(ds.attrs.get("transient", 0.0)) if transient is None else float(transient)
@@ -149,6 +151,7 @@ def build_rheology(
             seed_vals[n][i, j, k] = st.mean
             if n in seed_errs:
                 seed_errs[n][i, j, k] = st.err
+        tau[i, j, k] = autocorrelation_strain(ds["eta_r"].values, strain, t)
         if case not in coords:
             coords[case] = case_coords(case, ds["radius"].values)
 
@@ -181,6 +184,12 @@ def build_rheology(
     data["max_overlap"] = _var(mean["max_overlap"], ("case", "phi"), "", "1",
                                "time-averaged largest overlap / mean radius")
     data["n_blocks"] = _var(nblk, ("case", "phi"), "", "1", "number of pooled blocks")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN (case, phi): NaN
+        tau_mean = np.nanmean(tau, axis=2)
+    data["eta_r_tau"] = _var(tau_mean, ("case", "phi"), "", "strain",
+                             "integrated autocorrelation time of eta_r (mean over seeds); "
+                             "blocks should be several times longer")
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
     cc = {}
     fill = {"family": "", "delta": np.nan, "zeta": np.nan, "zeta_realised": np.nan,

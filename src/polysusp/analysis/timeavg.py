@@ -110,3 +110,34 @@ def ar1_sem(sigma: float, rho: float, n: int) -> float:
     k = np.arange(1, n)
     factor = 1.0 + 2.0 * np.sum((1.0 - k / n) * rho**k)
     return float(sigma * np.sqrt(factor / n))
+
+
+def autocorrelation_strain(values: np.ndarray, strain: np.ndarray, transient: float,
+                           max_lag_fraction: float = 0.25) -> float:
+    """Integrated autocorrelation time of a series after the transient [strain].
+
+    tau_int = dt * (1/2 + sum_k rho_k), summing the normalised autocorrelation up to its first
+    non-positive value (Geyer's initial positive sequence), at most ``max_lag_fraction`` of
+    the series. Var(mean) ~ 2 tau_int sigma^2 / T, so blocks should be several tau_int long.
+    NaN if fewer than 8 samples.
+    """
+    values = np.asarray(values, float)
+    strain = np.asarray(strain, float)
+    keep = (strain >= transient - 1e-9) & np.isfinite(values)
+    x = values[keep]
+    if x.size < 8:
+        return float("nan")
+    dt = float(np.median(np.diff(strain[keep])))
+    x = x - x.mean()
+    var = float(np.dot(x, x))
+    if var == 0.0:
+        return 0.5 * dt
+    n = x.size
+    f = np.fft.rfft(x, 2 * n)
+    acf = np.fft.irfft(f * np.conj(f))[: int(max_lag_fraction * n) + 1] / var
+    total = 0.5
+    for rho in acf[1:]:
+        if rho <= 0:
+            break
+        total += rho
+    return float(total * dt)
