@@ -99,14 +99,14 @@ def test_write_config_continues_the_run(tmp_path):
 
 def test_radius_sources(tmp_path):
     txt = tmp_path / "radii.txt"
-    np.savetxt(txt, np.r_[np.full(20, 0.8), np.full(10, 1.4)])
+    np.savetxt(txt, np.r_[np.full(30, 0.8), np.full(15, 1.4)])
     nc = tmp_path / "radii.nc"
-    xr.Dataset({"radius": ("particle", np.r_[np.full(20, 0.8), np.full(10, 1.4)])}).to_netcdf(nc)
-    for src in (["--radii", txt], ["--radii", nc], ["--bidisperse", 1.75, 0.5, "--n", 30]):
+    xr.Dataset({"radius": ("particle", np.r_[np.full(30, 0.8), np.full(15, 1.4)])}).to_netcdf(nc)
+    for src in (["--radii", txt], ["--radii", nc], ["--bidisperse", 1.75, 0.5, "--n", 45]):
         out = tmp_path / "r.nc"
         assert simulate(*src, "--phi", 0.4, "--strain", 0, "--no-progress", "-o", out) == 0
         with xr.open_dataset(out) as ds:
-            assert ds.sizes["particle"] == 30 and list(ds.pair.values) == ["ss", "ls", "ll"]
+            assert ds.sizes["particle"] == 45 and list(ds.pair.values) == ["ss", "ls", "ll"]
             assert np.isfinite(ds.eta_r[0])
             if src[0] == "--bidisperse":
                 assert ds.attrs["delta"] == 1.75 and ds.attrs["zeta"] == 0.5
@@ -234,7 +234,7 @@ def test_sigterm_writes_checkpoint(tmp_path):
 
 def test_same_command_same_bytes(tmp_path):
     """Issue 7: the same options and seed give bitwise-identical run files (separate processes)."""
-    prog, args = _cli("--bidisperse", 2, 0.65, "--n", 30, "--phi", 0.5, "--strain", 0.03,
+    prog, args = _cli("--bidisperse", 2, 0.65, "--n", 60, "--phi", 0.5, "--strain", 0.02,
                       "--seed", 2, "--snapshots", 1, "--no-progress")
     files = []
     for name in ("a.nc", "b.nc"):

@@ -234,7 +234,7 @@ def test_resume_after_crash_is_bit_identical(tmp_path):
     ref = run(fake_spec(), tmp_path / "ref.nc")
     out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
     with pytest.raises(Crash):
-        run(fake_spec(checkpoint_every=1e-9), out, engine_cls=crashing(120))
+        run(fake_spec(checkpoint_every=0.002), out, engine_cls=crashing(120))
     assert not out.exists() and ckpt.exists()
     state = read_checkpoint(ckpt)
     assert 0 < state["engine"]["n_steps"] <= 120 and state["acc"]["k_next"] > 1
@@ -257,7 +257,7 @@ def test_kn_tuning_during_transient_and_exact_resume(tmp_path):
         assert ds.max_overlap.values[-1] < 0.03
     out = tmp_path / "r.nc"
     with pytest.raises(Crash):
-        run(fake_spec(strain=0.6, transient=0.5, tune_kn=True, checkpoint_every=1e-9), out,
+        run(fake_spec(strain=0.6, transient=0.5, tune_kn=True, checkpoint_every=0.002), out,
             engine_cls=crashing(400))
     assert read_checkpoint(tmp_path / "r.nc.ckpt")["springs"]["kn"] > 1e4
     run(spec, out, resume=True)
@@ -372,7 +372,7 @@ def real_spec(**kw):
     """A small bidisperse RunSpec for the real engine (random start from sim.initial)."""
     from polysusp.sim.params import ModelParams
 
-    a = np.r_[np.full(14, 0.85), np.full(6, 1.35)]
+    a = np.r_[np.full(34, 0.85), np.full(14, 1.35)]
     return RunSpec(a=a, phi=0.5, strain=0.1, transient=0.05, seed=4,
                    params=ModelParams(mu=0.2, kn=1e4), **kw)
 
