@@ -38,6 +38,12 @@ rule fig_illustration:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["illustration"]},
         ),
+    log:
+        "results/logs/figures/illustration.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         module="illustration",
         options=lambda w: {
@@ -45,12 +51,6 @@ rule fig_illustration:
             "labels": list(runs_for_config(config)["labels"]),
             "notes": runs_for_config(config)["notes"],
         },
-    log:
-        "results/logs/figures/illustration.log",
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
     script:
         "../scripts/figure.py"
 
@@ -68,15 +68,15 @@ rule fig_eta_zeta:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["eta_zeta"]},
         ),
-    params:
-        module="eta_zeta",
-        options=FIG["eta_zeta"],
     log:
         "results/logs/figures/eta_zeta.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="eta_zeta",
+        options=FIG["eta_zeta"],
     script:
         "../scripts/figure.py"
 
@@ -94,15 +94,15 @@ rule fig_bidisperse_rheology:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["bidisperse_rheology"]},
         ),
-    params:
-        module="bidisperse_rheology",
-        options=FIG["bidisperse_rheology"],
     log:
         "results/logs/figures/bidisperse_rheology.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="bidisperse_rheology",
+        options=FIG["bidisperse_rheology"],
     script:
         "../scripts/figure.py"
 
@@ -120,15 +120,15 @@ rule fig_pair_distribution:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["pair_distribution"]},
         ),
-    params:
-        module="pair_distribution",
-        options=FIG["pair_distribution"],
     log:
         "results/logs/figures/pair_distribution.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="pair_distribution",
+        options=FIG["pair_distribution"],
     script:
         "../scripts/figure.py"
 
@@ -147,15 +147,15 @@ rule fig_collapse:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["collapse"]},
         ),
-    params:
-        module="collapse",
-        options=FIG["collapse"],
     log:
         "results/logs/figures/collapse.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="collapse",
+        options=FIG["collapse"],
     script:
         "../scripts/figure.py"
 
@@ -174,15 +174,15 @@ rule fig_collapse_poly:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["collapse_poly"]},
         ),
-    params:
-        module="collapse_poly",
-        options=FIG["collapse_poly"],
     log:
         "results/logs/figures/collapse_poly.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="collapse_poly",
+        options=FIG["collapse_poly"],
     script:
         "../scripts/figure.py"
 
@@ -200,15 +200,15 @@ rule fig_poly_rheology:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["poly_rheology"]},
         ),
-    params:
-        module="poly_rheology",
-        options=FIG["poly_rheology"],
     log:
         "results/logs/figures/poly_rheology.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="poly_rheology",
+        options=FIG["poly_rheology"],
     script:
         "../scripts/figure.py"
 
@@ -226,15 +226,15 @@ rule fig_particle_stress:
             category="Figures",
             labels={"figure": FIGURE_NUMBERS["particle_stress"]},
         ),
-    params:
-        module="particle_stress",
-        options=FIG["particle_stress"],
     log:
         "results/logs/figures/particle_stress.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        module="particle_stress",
+        options=FIG["particle_stress"],
     script:
         "../scripts/figure.py"
 

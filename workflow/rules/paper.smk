@@ -6,9 +6,12 @@ from polysusp.figures.snippets import campaign_summary
 
 PAPER = config["paper"]
 # the manuscript source lives in the repository, also when running with --directory elsewhere
-PAPER_TEX = str(REPO / PAPER["tex"]) if not Path(PAPER["tex"]).is_absolute() else PAPER["tex"]
+PAPER_TEX = (
+    str(REPO / PAPER["tex"]) if not Path(PAPER["tex"]).is_absolute() else PAPER["tex"]
+)
 PAPER_SNIPPETS = [
-    f"results/paper/generated/{n}.tex" for n in ("parameters", "highlights", "scorecard")
+    f"results/paper/generated/{n}.tex"
+    for n in ("parameters", "highlights", "scorecard")
 ]
 PAPER_TABLES = [
     "results/tables/table1.tex",
@@ -44,15 +47,15 @@ rule paper_snippets:
         src=FIG_SRC,
     output:
         PAPER_SNIPPETS,
-    params:
-        summary=lambda w: campaign_summary(config),
-        outdir="results/paper/generated",
     log:
         "results/logs/paper/snippets.log",
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        summary=lambda w: campaign_summary(config),
+        outdir="results/paper/generated",
     script:
         "../scripts/paper_snippets.py"
 
@@ -68,6 +71,12 @@ rule paper:
         src=FIG_SRC,
     output:
         pdf=ensure("results/paper/paper.pdf", non_empty=True),
+    log:
+        "results/logs/paper/paper.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         texinputs=[
             "results/paper/generated",
@@ -76,12 +85,6 @@ rule paper:
         ],
         build_dir="results/paper/build",
         check=" --check-captions" if PAPER["check_captions"] else "",
-    log:
-        "results/logs/paper/paper.log",
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
     shell:
         "if ! command -v latexmk >/dev/null 2>&1; then "
         "echo 'paper: latexmk not found; install TeX Live: apt-get install -y "
