@@ -13,17 +13,18 @@ stresslets ``S_hyd``/``S_con`` in simulation units (6 pi eta0 gammadot a_ref^3).
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, replace
 
 import numba
 import numpy as np
 
-from ..errors import SimulationError
+from ..errors import SimulationError, UserError
 from . import solver as _solver
 from .box import le_offset, wrap_positions
 from .contact import increment_stretch, update_contacts
 from .geometry import CONTACT, pair_geometry
-from .neighbours import candidate_pairs, max_lub_range, needs_rebuild
+from .neighbours import candidate_pairs, check_box, max_lub_range, needs_rebuild
 from .params import ModelParams
 from .resistance import assemble
 from .stress import particle_stresslets
@@ -70,6 +71,7 @@ class Engine:
         self._setup(x, a, box, params, strain, threads)
         if self.x.shape != (self.N, 3):
             raise ValueError("x must be (N, 3) with N = len(a)")
+        self._check_box_size()
         wrap_positions(self.x, *self.box, self.s_le)
         self._build_pairs(contacts)
         self._update_geometry()
@@ -109,6 +111,22 @@ class Engine:
         self.S_con = np.zeros((N, 3, 3))
         self._x0 = np.zeros((N, 3))
         self._disp = np.zeros((N, 3))  # non-affine displacement since last pair-list build
+
+    def _check_box_size(self):
+        """Minimum image is exact only for box sides >= 2 r_max (model.md 2.3).
+
+        Below 2 r_max a particle can be within range of two images of another (tiny test
+        boxes): warn. Below r_max a sphere would reach its own image: refuse (UserError).
+        """
+        side = min(self.box)
+        if side < 2.0 * self.r_max:
+            try:
+                check_box(self.a, self.box, self.params.lub_max_gap)
+            except UserError as exc:
+                if side <= self.r_max:
+                    raise
+                warnings.warn(f"{exc} Interactions through a second periodic image are "
+                              "ignored in this run.", RuntimeWarning, stacklevel=3)
 
     def _allocate_pairs(self, pi, pj):
         """Pair-list arrays for a new list (contact state zeroed)."""
@@ -169,9 +187,10 @@ class Engine:
                                self.a, self.pi, self.pj, p.kn, p.kt, p.mu)
 
     # ------------------------------------------------------------------ solve
-    def _solve(self):
+    def _solve(self, tol: float | None = None):
         """Assemble R_FU and b at the current geometry; solve for Y = (V, W)."""
         p = self.params
+        tol = p.solver_tol if tol is None else tol
         self.n_active = assemble(self.a, self.pi, self.pj, self.kind, self.nvec, self.dvec,
                                  self.gap, self.xi, p.roughness, self.tangential, p.sd_coeff,
                                  self.beta_n, self.beta_t, p.kn, p.kt, self.D, self.O, self.b,
@@ -189,7 +208,7 @@ class Engine:
             r, z, pp, q = self._work
             it, res = _solver.pcg(self.D, self.O, self.pi, self.pj, self.active, self.n_active,
                                   self.kind, self.adj_ptr, self.adj_pair, self.parallel,
-                                  self.Dinv, self.b, self.Y, p.solver_tol, p.solver_maxiter,
+                                  self.Dinv, self.b, self.Y, tol, p.solver_maxiter,
                                   r, z, pp, q)
             if it < 0:
                 raise SimulationError(
@@ -272,7 +291,7 @@ class Engine:
     def sample(self) -> Sample:
         """Stress of the current configuration from a fresh solve (model.md 7)."""
         p = self.params
-        V, W = self._solve()
+        V, W = self._solve(min(p.sample_tol, p.solver_tol))
         max_ov, sum_ov, n_c = particle_stresslets(
             self.a, self.pi, self.pj, self.active, self.n_active, self.kind, self.nvec,
             self.dvec, self.gap, self.xi, V, W, p.roughness, self.tangential, self.jeffrey,

@@ -32,7 +32,9 @@ class ModelParams:
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
     solver: "pcg" (block-Jacobi preconditioned CG in numba) or "direct" (sparse LU).
-    solver_tol: relative residual for "pcg".
+    solver_tol: relative residual for "pcg" in the time steps.
+    sample_tol: relative residual for the solve behind each stress sample (tight, so that a
+        sampled stress does not depend on the stepping tolerance; samples are rare).
     max_overlap_abort: a run stops with SimulationError if some overlap/abar exceeds this.
     """
 
@@ -49,6 +51,7 @@ class ModelParams:
     skin: float = 0.3
     solver: str = "pcg"
     solver_tol: float = 1.0e-6
+    sample_tol: float = 1.0e-10
     solver_maxiter: int = 20000
     max_overlap_abort: float = 0.3
     extra: dict = field(default_factory=dict, compare=False, hash=False)
@@ -71,6 +74,7 @@ class ModelParams:
              f"rot_stresslet must be one of {ROT_STRESSLETS} (got {self.rot_stresslet!r})"),
             (self.solver in SOLVERS, f"solver must be one of {SOLVERS} (got {self.solver!r})"),
             (self.solver_tol > 0, f"solver_tol must be > 0 (got {self.solver_tol})"),
+            (self.sample_tol > 0, f"sample_tol must be > 0 (got {self.sample_tol})"),
         ]
         for ok, message in checks:
             if not ok:
