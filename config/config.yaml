@@ -104,7 +104,7 @@ campaign:
       normal: {alpha: [0.05, 0.10, 0.15, 0.20]}
       lognormal: {alpha: [0.05, 0.10, 0.15, 0.20, 0.25, 0.30]}
       equivalent: true
-      phi: [0.56, 0.60]
+      phi: [0.58, 0.60]           # where mono also runs (alpha <= 0.1 vs mono claim)
     - name: finite_size      # the paper's N = 2000 check, here 2 x N
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}

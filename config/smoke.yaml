@@ -18,10 +18,11 @@ figures:
 paper:
   check_captions: true
 
-# Tiny runs: N = 40, 0.5 strain, 1 seed, delta = 2 only (delta >= 3 does not pack at N < 100);
-# every dataset, fit and claim row exists (rows without data say n/a). ~25 runs of ~8 s.
+# Tiny runs: N = 50 (60 for bi_d2_z0.35, raised automatically so that the box holds 4 largest
+# radii), 0.5 strain, 1 seed, delta = 2 only (delta 3 and 4 need N >= 110-540); every dataset,
+# fit and claim row exists (rows without data say n/a). 23 runs of a few CPU seconds each.
 simulation:
-  n_particles: 40
+  n_particles: 50
   strain: 0.5
   transient: 0.1
   seeds: [1]
@@ -51,6 +52,6 @@ campaign:
       phi: [0.55, 0.60]
     - name: finite_size
       normal: {alpha: [0.20]}
-      n_particles: 80
+      n_particles: 100
       phi: [0.60]
   claims: {deltas: [2]}

@@ -1,5 +1,6 @@
 """Config -> job grid: names, dedup, overrides, resources, dataset selections, errors."""
 
+import numpy as np
 import pytest
 
 from polysusp.analysis import campaign as cp
@@ -115,3 +116,33 @@ def test_campaign_rules_functions():
     only_mono = cp.CampaignRules({"campaign": {"groups": [{"mono": True, "phi": [0.5]}]}})
     with pytest.raises(ValueError, match="no runs for pair_distribution"):
         only_mono.dataset_files("pair_distribution")(None)
+
+
+def test_small_boxes_get_more_particles():
+    """delta = 4, zeta = 0.15 has one large sphere of radius ~4: at N = 100 the box would be
+    shorter than 4 largest radii, which the engine refuses; the job gets the smallest N that
+    fits, at every phi of the case, without a name suffix."""
+    from polysusp.psd import bidisperse_radii
+
+    cfg = {"simulation": {"n_particles": 100}, "campaign": {"groups": [
+        {"name": "a", "mono": True, "bidisperse": {"delta": [4], "zeta": [0.15]},
+         "phi": [0.5, 0.6]}]}}
+    jobs = {(j.case, j.phi_str): j for j in cp.expand_campaign(cfg)}
+    n = jobs[("bi_d4_z0.15", "0.60")].n_particles
+    assert n == jobs[("bi_d4_z0.15", "0.50")].n_particles > 100
+    assert jobs[("mono", "0.60")].n_particles == 100
+    for m, fits in ((n, True), (n - 10, False)):
+        a, _ = bidisperse_radii(4, 0.15, m)
+        side = (np.sum(4 / 3 * np.pi * a**3) / 0.6) ** (1 / 3)
+        assert (side >= cp.BOX_RADII * a.max()) == fits
+
+
+def test_box_rule_matches_the_engine():
+    """Just below the minimum N the engine's packer refuses the box (the rule is the same)."""
+    from polysusp.psd import bidisperse_radii
+    from polysusp.sim.initial import random_configuration
+
+    n = cp.min_particles_bidisperse(3, 0.35, 0.6, step=1)
+    a, _ = bidisperse_radii(3, 0.35, n - 1)
+    with pytest.raises(UserError, match="periodic images"):
+        random_configuration(a, 0.6, seed=0)

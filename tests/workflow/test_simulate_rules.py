@@ -9,13 +9,13 @@ from .conftest import TINY_PSD, run_snakemake
 pytestmark = pytest.mark.workflow
 
 CONFIG = {
-    "psd": {**TINY_PSD, "cases": {"normal": [0.20], "lognormal": [0.30]}},
+    "psd": {**TINY_PSD, "cases": {"normal": [0.10], "lognormal": [0.30]}},
     "simulation": {"n_particles": 20, "strain": 0.05, "transient": 0.02, "seeds": [3],
                    "snapshots": 1, "min_blocks": 2},
-    "campaign": {"groups": [{"name": "tiny", "mono": True, "lognormal": {"alpha": [0.30]},
+    "campaign": {"groups": [{"name": "tiny", "mono": True, "normal": {"alpha": [0.10]},
                              "phi": [0.40]}]},
 }
-RUNS = [f"results/runs/case~{c}/phi~0.40/seed~3.nc" for c in ("mono", "lognormal_a0.30")]
+RUNS = [f"results/runs/case~{c}/phi~0.40/seed~3.nc" for c in ("mono", "normal_a0.10")]
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +40,7 @@ def test_run_files_carry_the_job(workdir):
 
 
 def test_radii_come_from_the_psd_stage(workdir):
-    for case in ("lognormal_a0.30",):
+    for case in ("normal_a0.10",):
         with xr.open_dataset(workdir / f"results/psd/{case}_N20.nc") as psd, \
                 xr.open_dataset(workdir / f"results/runs/case~{case}/phi~0.40/seed~3.nc") as run:
             np.testing.assert_allclose(np.sort(run["radius"].values), np.sort(psd["radius"].values))

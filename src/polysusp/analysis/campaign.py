@@ -18,13 +18,17 @@ groups, deduplicated, is the job list; each job is one run file
 ``mono``, ``bi_d{delta:g}_z{zeta:.2f}`` (zeta 0 or 1 and delta 1 are ``mono``, simulated once),
 ``normal_a{alpha:.2f}``, ``lognormal_a{alpha:.2f}``, ``eqbi_<family>_a{alpha:.2f}``, and a
 ``_N{n}`` suffix when a group's particle number differs from ``simulation.n_particles``.
+Bidisperse cases whose box would be shorter than the engine allows (4.04 largest radii) at
+the default N run with the smallest N that fits (:func:`min_particles_bidisperse`).
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
 
 from ..errors import UserError
 
@@ -274,7 +278,46 @@ def expand_campaign(config: dict) -> list[Job]:
                             f"{old.group!r} and {gname!r} with different strain/transient; "
                             "make them agree"
                         )
-    return [jobs[k] for k in sorted(jobs)]
+    return _raise_small_boxes([jobs[k] for k in sorted(jobs)], default_n)
+
+
+#: the engine refuses boxes shorter than this many (inflated) largest radii
+#: (polysusp.sim.initial.random_configuration: 4 (1 + eps_max) a_max, eps_max = 0.01)
+BOX_RADII = 4.0 * 1.01
+
+
+def min_particles_bidisperse(delta: float, zeta: float, phi: float, step: int = 10) -> int:
+    """Smallest N (a multiple of ``step``) whose cubic box at ``phi`` is at least
+    :data:`BOX_RADII` largest radii long, for the bidisperse radius set of polysusp.psd."""
+    from ..psd import bidisperse_radii
+
+    n = max(step, 2)
+    while n < 100000:
+        a, _ = bidisperse_radii(delta, zeta, n)
+        side = (np.sum(4.0 / 3.0 * np.pi * a**3) / phi) ** (1.0 / 3.0)
+        if side >= BOX_RADII * float(a.max()):
+            return n
+        n += step
+    raise UserError(f"no particle number up to 1e5 fits delta={delta}, zeta={zeta} at phi={phi}")
+
+
+def _raise_small_boxes(jobs: list[Job], default_n: int) -> list[Job]:
+    """Bidisperse cases at the default N whose box would be too small get the smallest N that
+    fits at their largest phi (same N at every phi and seed; no ``_N`` suffix, the dataset's
+    ``n_particles`` coordinate records it)."""
+    need: dict[str, int] = {}
+    for j in jobs:
+        info = parse_case(j.case)
+        if info["family"] != "bidisperse" or info["n_suffix"] is not None:
+            continue
+        phi_max = max(k.phi for k in jobs if k.case == j.case)
+        if j.case not in need:
+            need[j.case] = min_particles_bidisperse(info["delta"], info["zeta"], phi_max)
+    out = []
+    for j in jobs:
+        n = max(j.n_particles, need.get(j.case, 0))
+        out.append(j if n == j.n_particles else replace(j, n_particles=n))
+    return out
 
 
 def job_index(jobs: list[Job]) -> dict[tuple[str, str, int], Job]:
