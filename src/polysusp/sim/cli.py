@@ -55,7 +55,9 @@ def register(subparsers) -> None:
                      help="strain between samples (0.01)")
     run.add_argument("--snapshots", type=int, default=0,
                      help="number of configuration snapshots stored in the run file (0)")
-    run.add_argument("--threads", type=int, help="numba threads (default: numba's default)")
+    run.add_argument("--threads", type=int, default=1,
+                     help="numba threads for this run (default 1: campaigns run one job per "
+                          "core; > 1 uses the parallel solver)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar or log lines")
 
     mod = p.add_argument_group("model (docs/model.md; units 6 pi eta0 a gammadot)")

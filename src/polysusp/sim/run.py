@@ -346,6 +346,17 @@ def _check_writable(*paths):
                             f"choose another output location.") from None
 
 
+def _thread_kwargs(factory) -> dict:
+    """``threads=`` (numba's current thread count) for engines that take it."""
+    import inspect
+
+    import numba
+
+    if "threads" in inspect.signature(factory).parameters:
+        return {"threads": numba.get_num_threads()}
+    return {}
+
+
 def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool = False,
                    progress: bool = True, *, engine_cls=None, stream=None) -> Path:
     """Run ``spec`` and write the run file ``out_path``; see the module docstring.
@@ -368,7 +379,8 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                       CheckpointWarning, stacklevel=2)
         payload = None
     if payload is not None:
-        engine = engine_cls.from_state(payload["engine"], _resume_params(spec, payload))
+        engine = engine_cls.from_state(payload["engine"], _resume_params(spec, payload),
+                                       **_thread_kwargs(engine_cls.from_state))
         acc = _Accumulators(spec, tuple(engine.box))
         acc.set_state(payload["acc"])
         print(f"simulate: resuming from {ckpt} at strain {engine.strain:.6g} "
@@ -378,7 +390,8 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
             print(f"simulate: no usable checkpoint {ckpt}; starting from the beginning",
                   file=stream, flush=True)
         x0, box = _initial_state(spec)
-        engine = engine_cls(x0, spec.a, box, spec.params, strain=spec.strain0)
+        engine = engine_cls(x0, spec.a, box, spec.params, strain=spec.strain0,
+                            **_thread_kwargs(engine_cls))
         acc = _Accumulators(spec, box)
 
     n_last = spec.n_intervals
