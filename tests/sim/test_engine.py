@@ -115,6 +115,11 @@ def test_two_sphere_squeeze_speed(ai, aj, h, expected):
     assert w == pytest.approx(expected, rel=2e-6)
 
 
+# model.md 11.5 milestones for a_B = 1 (d_max = 1e-3): strain -> (dx, dy, gap or None)
+MILESTONES_EQUAL = {10.0: (3.0000, -0.50000, None), 14.0: (0.8062, -1.8344, 0.00374),
+                    16.0: (-1.6072, -1.2480, 0.03485), 18.0: (-2.4476, -0.5008, None)}
+
+
 @pytest.mark.parametrize("aB,dy_ref,contact", [(1.0, -0.49980, False), (4.0, -2.3325, True)])
 def test_two_sphere_encounter_in_shear(aB, dy_ref, contact):
     """model.md 11.5: reversible equal pair, irreversible 1:4 pair (mu = 0)."""
@@ -122,9 +127,18 @@ def test_two_sphere_encounter_in_shear(aB, dy_ref, contact):
     e = Engine(x, np.array([1.0, aB]), (60, 60, 60),
                ModelParams(mu=0.0, kn=1e4, kt=5e3, tc=1e-3, disp_max=1e-3))
     touched = False
-    while e.strain < 25.0 - 1e-12:
-        e.step(max_dt=25.0 - e.strain)
-        touched |= bool(e.in_contact.any())
+    stops = sorted(MILESTONES_EQUAL) + [25.0] if aB == 1.0 else [25.0]
+    for stop in stops:
+        while e.strain < stop - 1e-12:
+            e.step(max_dt=stop - e.strain)
+            touched |= bool(e.in_contact.any())
+        d = e.x[1] - e.x[0]
+        d[0] -= 60.0 * np.round(d[0] / 60.0)
+        if stop in MILESTONES_EQUAL:
+            dx, dy, h = MILESTONES_EQUAL[stop]
+            assert d[0] == pytest.approx(dx, abs=2e-3) and d[1] == pytest.approx(dy, abs=2e-3)
+            if h is not None:
+                assert np.linalg.norm(d) - 2.0 == pytest.approx(h, rel=0.03)
     dy = e.x[1, 1] - e.x[0, 1]
     assert dy == pytest.approx(dy_ref, abs=3e-4)
     assert touched == contact
