@@ -18,9 +18,10 @@ figures:
 paper:
   check_captions: true
 
-# Tiny runs: N = 50 (60 for bi_d2_z0.35, raised automatically so that the box holds 4 largest
-# radii), 0.5 strain, 1 seed, delta = 2 only (delta 3 and 4 need N >= 110-540); every dataset,
-# fit and claim row exists (rows without data say n/a). 23 runs of a few CPU seconds each.
+# Tiny runs: N = 50 (60-70 for bi_d2_z0.15/0.35, raised automatically so that the box holds
+# 4 largest radii), 0.5 strain, 1 seed, delta = 2 only (delta 3 and 4 need N >= 110-540);
+# every dataset, fit and claim row exists (rows without data say n/a). 26 runs of a few CPU
+# seconds each; the whole DAG took 3.5 min wall (1m50 CPU) with -j2 on a loaded 2-core machine.
 simulation:
   n_particles: 50
   strain: 0.5
@@ -35,7 +36,7 @@ campaign:
   groups:
     - name: eta_vs_zeta
       mono: true
-      bidisperse: {delta: [2], zeta: [0.35, 0.65]}
+      bidisperse: {delta: [2], zeta: [0.15, 0.35, 0.50, 0.65, 0.85]}
       phi: [0.60]
     - name: bidisperse_phi
       mono: true
