@@ -12,8 +12,7 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-from validate_lfdem_reference import block_mean
+from common import block_mean, sampled_run
 
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
@@ -37,16 +36,8 @@ def main():
     print(f"N={args.n} phi={args.phi} delta={args.delta} zeta={args.zeta} mu=0.2 strain={args.strain}")
     for kn in (float(v) for v in args.kn.split(",")):
         eng = Engine(x, a, box, ModelParams(mu=0.2, kn=kn, kt=kn / 2))
-        rows, nxt, t0 = [], 0.0, time.process_time()
-        while True:
-            if eng.strain >= nxt - 1e-12:
-                s = eng.sample()
-                rows.append((s.strain, s.eta_r, s.N2, s.Pi, s.max_overlap))
-                nxt += 0.01
-            if eng.strain >= args.strain - 1e-12:
-                break
-            eng.step(max_dt=nxt - eng.strain)
-        d = np.array(rows)
+        t0 = time.process_time()
+        d = sampled_run(eng, args.strain, ("eta_r", "N2", "Pi", "max_overlap"))
         keep = d[:, 0] >= args.transient
         out = [f"kn={kn:8.0f}"]
         for k, name in ((1, "eta_r"), (2, "N2"), (3, "Pi")):

@@ -13,7 +13,7 @@ import argparse
 import time
 
 import numpy as np
-from validate_lfdem_reference import block_mean
+from common import block_mean, sampled_run
 
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
@@ -23,16 +23,9 @@ from polysusp.sim.params import ModelParams
 
 def run(x, a, box, params, strain):
     eng = Engine(x, a, box, params)
-    rows, nxt, t0 = [], 0.0, time.process_time()
-    while True:
-        if eng.strain >= nxt - 1e-12:
-            s = eng.sample()
-            rows.append((s.strain, s.eta_r, s.N2, s.Pi))
-            nxt += 0.01
-        if eng.strain >= strain - 1e-12:
-            break
-        eng.step(max_dt=nxt - eng.strain)
-    return np.array(rows), eng.n_steps, time.process_time() - t0
+    t0 = time.process_time()
+    rows = sampled_run(eng, strain, ("eta_r", "N2", "Pi"))
+    return rows, eng.n_steps, time.process_time() - t0
 
 
 def main():

@@ -15,6 +15,7 @@ import argparse
 import time
 
 import numpy as np
+from common import block_mean, sampled_run
 
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
@@ -22,17 +23,6 @@ from polysusp.sim.initial import random_configuration
 from polysusp.sim.params import ModelParams
 
 REFERENCE = {"eta_r": (47.5, 1.0), "N1": (-1.6, 1.6), "N2": (-16.9, 1.0), "Pi": (60.0, 2.3)}
-
-
-def block_mean(strain, values, start, block=1.0):
-    """Mean over strain >= start and the standard error from block means."""
-    keep = strain >= start
-    s, v = strain[keep], values[keep]
-    edges = np.arange(start, s.max() + 1e-12, block)
-    means = [v[(s >= lo) & (s < lo + block)].mean() for lo in edges if ((s >= lo) & (s < lo + block)).sum()]
-    means = np.asarray(means)
-    err = means.std(ddof=1) / np.sqrt(len(means)) if len(means) > 1 else np.nan
-    return v.mean(), err, len(means)
 
 
 def main():
@@ -53,19 +43,9 @@ def main():
     p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, tc=1e-3, disp_max=args.disp_max,
                     solver=args.solver, solver_tol=args.tol)
     eng = Engine(x, a, box, p)
-    rows = []
     t0 = time.process_time()
-    next_sample = 0.0
-    while True:
-        if eng.strain >= next_sample - 1e-12:
-            s = eng.sample()
-            rows.append((s.strain, s.eta_r, s.N1, s.N2, s.Pi, s.max_overlap, s.contact_number))
-            next_sample += 0.01
-        if eng.strain >= args.strain - 1e-12:
-            break
-        eng.step(max_dt=next_sample - eng.strain)
+    data = sampled_run(eng, args.strain, ("eta_r", "N1", "N2", "Pi", "max_overlap", "contact_number"))
     cpu = time.process_time() - t0
-    data = np.array(rows)
     if args.out:
         np.savez(args.out, data=data)
     print(f"N={args.n} phi={args.phi} kn={args.kn} strain={args.strain} steps={eng.n_steps} "

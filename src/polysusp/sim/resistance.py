@@ -56,6 +56,23 @@ def _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj):
             O[p, r + 3, c + 3] = cij * pp
 
 
+@njit(cache=True, inline="always")
+def _add_pair_load(b, i, j, fx, fy, fz, tx, ty, tz, ci, cj):
+    """b: force +f on i, -f on j; torques ci*t on i and cj*t on j."""
+    b[i, 0] += fx
+    b[i, 1] += fy
+    b[i, 2] += fz
+    b[j, 0] -= fx
+    b[j, 1] -= fy
+    b[j, 2] -= fz
+    b[i, 3] += ci * tx
+    b[i, 4] += ci * ty
+    b[i, 5] += ci * tz
+    b[j, 3] += cj * tx
+    b[j, 4] += cj * ty
+    b[j, 5] += cj * tz
+
+
 @njit(cache=True)
 def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coeff,
              beta_n, beta_t, kn, kt, D, O, b, active):
@@ -105,18 +122,7 @@ def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coe
             cx = ny * 0.0 - nz * ey
             cy = nz * ex - nx * 0.0
             cz = nx * ey - ny * ex
-            b[i, 0] += fx
-            b[i, 1] += fy
-            b[i, 2] += fz
-            b[j, 0] -= fx
-            b[j, 1] -= fy
-            b[j, 2] -= fz
-            b[i, 3] -= s * bi * cx
-            b[i, 4] -= s * bi * cy
-            b[i, 5] -= s * bi * cz
-            b[j, 3] -= s * bj * cx
-            b[j, 4] -= s * bj * cy
-            b[j, 5] -= s * bj * cz
+            _add_pair_load(b, i, j, fx, fy, fz, cx, cy, cz, -s * bi, -s * bj)
         else:
             # affine dashpot forcing (3.11): F = A (d_y e_x) - (b_i + b_j) n x Omega_inf
             dy = dvec[p, 1]
@@ -143,16 +149,5 @@ def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coe
             qx = ny * gz - nz * gy
             qy = nz * gx - nx * gz
             qz = nx * gy - ny * gx
-            b[i, 0] += fx
-            b[i, 1] += fy
-            b[i, 2] += fz
-            b[j, 0] -= fx
-            b[j, 1] -= fy
-            b[j, 2] -= fz
-            b[i, 3] += ai * qx
-            b[i, 4] += ai * qy
-            b[i, 5] += ai * qz
-            b[j, 3] += aj * qx
-            b[j, 4] += aj * qy
-            b[j, 5] += aj * qz
+            _add_pair_load(b, i, j, fx, fy, fz, qx, qy, qz, ai, aj)
     return n_active

@@ -1,0 +1,30 @@
+"""Shared helpers of the validation scripts: sampled runs and block averages."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def sampled_run(eng, strain: float, fields: tuple[str, ...], interval: float = 0.01) -> np.ndarray:
+    """Advance ``eng`` to ``strain``, sampling every ``interval``; rows (strain, *fields)."""
+    rows, nxt = [], eng.strain
+    while True:
+        if eng.strain >= nxt - 1e-12:
+            s = eng.sample()
+            rows.append((s.strain, *(getattr(s, f) for f in fields)))
+            nxt += interval
+        if eng.strain >= strain - 1e-12:
+            break
+        eng.step(max_dt=nxt - eng.strain)
+    return np.array(rows)
+
+
+def block_mean(strain, values, start, block=1.0):
+    """Mean over strain >= start and the standard error from block means (blocks of ``block``)."""
+    keep = strain >= start
+    s, v = strain[keep], values[keep]
+    edges = np.arange(start, s.max() + 1e-12, block)
+    means = np.asarray([v[(s >= lo) & (s < lo + block)].mean() for lo in edges
+                        if ((s >= lo) & (s < lo + block)).sum()])
+    err = means.std(ddof=1) / np.sqrt(len(means)) if len(means) > 1 else np.nan
+    return v.mean(), err, len(means)
