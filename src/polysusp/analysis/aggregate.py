@@ -46,10 +46,15 @@ def run_key(path: str | Path, ds: xr.Dataset | None = None) -> tuple[str, float,
                     "case~<case>/phi~<phi>/seed~<seed>.nc")
 
 
-def open_run(path: str | Path) -> xr.Dataset:
-    """Open a run file fully into memory (closing it), with a clear error if unreadable."""
+def open_run(path: str | Path, keep: tuple[str, ...] | None = None) -> xr.Dataset:
+    """Open a run file into memory (closing it), with a clear error if unreadable.
+
+    ``keep``: load only these variables (and coordinates), to spare memory over many runs.
+    """
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
+            if keep is not None:
+                ds = ds[[v for v in keep if v in ds.variables and v not in ds.coords]]
             return ds.load()
     except (OSError, ValueError) as exc:
         raise UserError(f"cannot read run file {path}: {exc}") from None
@@ -122,7 +127,8 @@ def build_rheology(
     """
     if not run_files:
         raise UserError("no run files given to aggregate")
-    runs = [open_run(p) for p in run_files]
+    names = [o + p for o in OBSERVABLES for p in PARTS] + ["contact_number", "max_overlap"]
+    runs = [open_run(p, keep=(*names, "radius")) for p in run_files]
     keys = [run_key(p, ds) for p, ds in zip(run_files, runs)]
     case_list = sorted(set(cases or []) | {k[0] for k in keys})
     phi_list = sorted({round(float(p), 2) for p in (phis or [])} | {k[1] for k in keys})
@@ -132,7 +138,6 @@ def build_rheology(
     pi = {p: i for i, p in enumerate(phi_list)}
     si = {s: i for i, s in enumerate(seed_list)}
 
-    names = [o + p for o in OBSERVABLES for p in PARTS] + ["contact_number", "max_overlap"]
     blocks_of: dict[tuple[str, int, int], list] = {}
     seed_vals = {n: np.full((nc, npf, ns), np.nan) for n in names}
     seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
