@@ -105,3 +105,9 @@ def test_bidisperse_rheology_falls_back_to_available_delta(rheology):
     p = bidisperse_rheology.prepare(only2, delta=3)
     assert p["delta"] == 2.0 and any("shown: delta = 2" in n for n in p["notes"])
     assert all(c.startswith("bi_d2") or c == "mono" for c in p["panels"]["eta_r"][0.6]["case"])
+
+
+def test_collapse_poly_notes_unfitted_cases(rheology, fits):
+    p = collapse_poly.prepare(rheology, fits.drop_sel(case=["normal_a0.05", "normal_a0.10"]))
+    assert "no Maron-Pierce fit (not shown): normal_a0.05, normal_a0.10" in p["notes"]
+    assert "normal_a0.15" in [s["case"] for s in p["series"]]

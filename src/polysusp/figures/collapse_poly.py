@@ -30,21 +30,22 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
         idx = [i for i in range(t["case"].size)
                if t["family"][i] == fam and not select.is_finite_size_repeat(t["case"][i])]
         idx.sort(key=lambda i: t["alpha"][i])
-        n = 0
+        unfitted = []
         for i in idx:
             s = collapse.series(rheology, fits, str(t["case"][i]))
             if s["phi"].size == 0:
                 continue
             if s["x"] is None:
-                notes.append(f"{s['case']}: no Maron-Pierce fit")
+                unfitted.append(s["case"])
                 continue
             name = "log-normal" if fam == "lognormal" else fam
             s.update(group=fam, alpha=float(t["alpha"][i]),
                      label=rf"{name} $\alpha = {t['alpha'][i]:.2f}$")
             out.append(s)
-            n += 1
-        if n == 0:
-            notes.append(f"no fitted {fam} suspensions")
+        if unfitted:
+            notes.append("no Maron-Pierce fit (not shown): " + ", ".join(unfitted))
+        elif not idx:
+            notes.append(f"no {fam} suspensions in this tier")
     return {"zeta": float(zeta), "series": out, "notes": notes}
 
 

@@ -74,7 +74,8 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
     """4 x 2 panels a)-h): left normal, right log-normal; solid poly, dashed equivalent."""
     fig, axes = style.figure(ncols=2, nrows=4, width=style.DOUBLE_COLUMN * 0.8, aspect=0.62,
                              sharex="col")
-    colour = {phi: style.series_color(i) for i, phi in enumerate(prepared["phis"])}
+    drawn = sorted({phi for d in prepared["panels"].values() for phi in d})
+    colour = {phi: style.series_color(i) for i, phi in enumerate(drawn)}
     for r, q in enumerate(select.QUANTITIES):
         for c, fam in enumerate(FAMILIES):
             ax = axes[r, c]
@@ -93,7 +94,8 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
                 ax.set_title("normal" if fam == "normal" else "log-normal")
             if r == 3:
                 ax.set_xlabel(style.label("alpha"))
-            style.panel_label(ax, "abcdefgh"[2 * r + c] + ")", x=0.97, y=0.93, ha="right")
+            style.panel_label(ax, "abcdefgh"[2 * r + c] + ")", x=0.97, y=0.93, ha="right",
+                              bbox={"fc": "w", "ec": "none", "pad": 0.5, "alpha": 0.8})
     handles, labels = axes[0, 0].get_legend_handles_labels()
     if not handles:
         handles, labels = axes[0, 1].get_legend_handles_labels()
