@@ -12,7 +12,7 @@ import pytest
 import xarray as xr
 
 from polysusp.analysis.campaign import expand_campaign
-from polysusp.analysis.synthetic import synthetic_phi_m, write_synthetic_run
+from polysusp.analysis.synthetic import synthetic_phi_m, write_synthetic_campaign
 
 from .conftest import TINY_PSD, run_snakemake
 
@@ -45,10 +45,7 @@ RULES = ["aggregate_rheology", "aggregate_particle_stress", "aggregate_pair_dist
 def workdir(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("aggregate")
     jobs = expand_campaign(CONFIG)
-    for job in jobs:
-        write_synthetic_run(tmp / job.path, job.case, job.phi, job.seed,
-                            n_particles=job.n_particles, strain=job.strain,
-                            transient=job.transient, noise=0.05)
+    assert len(write_synthetic_campaign(CONFIG, tmp, noise=0.05)) == len(jobs)
     proc = run_snakemake(tmp, CONFIG, TARGETS)
     return tmp, jobs, proc.stdout + proc.stderr
 

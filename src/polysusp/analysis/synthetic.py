@@ -216,3 +216,23 @@ def write_synthetic_run(
     path.parent.mkdir(parents=True, exist_ok=True)
     ds.to_netcdf(path, engine="netcdf4")
     return truth
+
+
+def write_synthetic_campaign(config: dict, root: str | Path = ".", max_particles: int | None = None,
+                             **kwargs) -> list[str]:
+    """Write a synthetic run file for every job of a config's campaign under ``root``.
+
+    Paths are the campaign's ``results/runs/case~C/phi~P/seed~S.nc``; strain and transient
+    are the jobs'; ``max_particles`` caps N (to keep files small); other keyword arguments go
+    to :func:`write_synthetic_run`. Returns the paths written.
+    """
+    from .campaign import expand_campaign
+
+    paths = []
+    for job in expand_campaign(config):
+        n = job.n_particles if max_particles is None else min(job.n_particles, max_particles)
+        p = Path(root) / job.path
+        write_synthetic_run(p, job.case, job.phi, job.seed, n_particles=n, strain=job.strain,
+                            transient=job.transient, **kwargs)
+        paths.append(str(p))
+    return paths
