@@ -62,14 +62,15 @@ paper:
   check_captions: true       # pdftotext must find every caption in the PDF
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed:
-# 82 runs. Estimated (not measured end to end) from the measured CPU cost of polysusp
-# simulate (1e-5 to 2.2e-5 s per particle-step, 2500-7000 steps per strain): ~90 s per run,
-# ~2 core-hours in all, i.e. about an hour with `snakemake -j2` on an otherwise idle machine
-# (`polysusp campaign config/config.yaml` prints the estimate). Stress correlation time
-# measured at phi = 0.56: ~0.16 strain, so 0.5-strain blocks are nearly independent.
+# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed: 87
+# runs (bidisperse cases with few large spheres get up to N = 540 so that the box holds four
+# largest radii). Estimated, not measured end to end: measured CPU cost of polysusp simulate
+# 1.4e-5 to 2.2e-5 s per particle-step and 4800-5700 steps per strain at phi 0.56-0.6 give
+# ~2.3 core-hours, i.e. ~70 min with `snakemake -j2` on an idle 2-core machine (`polysusp
+# campaign config/config.yaml` prints it). Stress correlation time measured at phi = 0.56:
+# ~0.16 strain, so 0.5-strain blocks are nearly independent.
 simulation:
-  n_particles: 200           # smallest N at which delta = 4 packs to phi = 0.6
+  n_particles: 200           # default N (raised per bidisperse case where the box is too small)
   strain: 4.0                # run length [strain] (paper 30)
   transient: 1.0             # discarded start [strain] (paper 2)
   sample_interval: 0.01      # strain between stress samples
@@ -105,6 +106,10 @@ campaign:
       lognormal: {alpha: [0.05, 0.10, 0.15, 0.20, 0.25, 0.30]}
       equivalent: true
       phi: [0.58, 0.60]           # where mono also runs (alpha <= 0.1 vs mono claim)
+    - name: polydisperse_collapse   # a third, lower phi for the phi_m fits (collapse figure)
+      normal: {alpha: [0.10, 0.20]}
+      lognormal: {alpha: [0.10, 0.20, 0.30]}
+      phi: [0.50]
     - name: finite_size      # the paper's N = 2000 check, here 2 x N
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}

@@ -20,7 +20,7 @@ paper:
 
 # Tiny runs: N = 50 (60-70 for bi_d2_z0.15/0.35, raised automatically so that the box holds
 # 4 largest radii), 0.5 strain, 1 seed, delta = 2 only (delta 3 and 4 need N >= 110-540);
-# every dataset, fit and claim row exists (rows without data say n/a). 26 runs of a few CPU
+# every dataset, fit and claim row exists (rows without data say n/a). 28 runs of a few CPU
 # seconds each; the whole DAG took 3.5 min wall (1m50 CPU) with -j2 on a loaded 2-core machine.
 simulation:
   n_particles: 50
@@ -51,6 +51,10 @@ campaign:
       lognormal: {alpha: [0.30]}
       equivalent: true
       phi: [0.55, 0.60]
+    - name: polydisperse_collapse
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      phi: [0.50]
     - name: finite_size
       normal: {alpha: [0.20]}
       n_particles: 100
