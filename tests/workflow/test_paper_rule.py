@@ -31,6 +31,24 @@ RULES = ["paper", "paper_snippets", "table_phi_m", "table1", "table2", "psd_samp
 CONFIG = {"tier": "smoke", "psd": TINY_PSD}
 
 
+def smoke_jobs():
+    """The smoke tier's job list (config.yaml with smoke.yaml on top), from the campaign code."""
+    import yaml
+
+    from polysusp.analysis.campaign import expand_campaign
+
+    def merge(a, b):
+        out = dict(a)
+        for k, v in b.items():
+            out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        return out
+
+    cfg = {}
+    for name in ("config", "smoke"):
+        cfg = merge(cfg, yaml.safe_load((REPO / "config" / f"{name}.yaml").read_text()))
+    return expand_campaign(cfg)
+
+
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper_stage")
@@ -69,7 +87,9 @@ def test_log_is_clean(workdir):
 def test_numbers_come_from_the_campaign(workdir):
     params = (workdir / "results" / "paper" / "generated" / "parameters.tex").read_text()
     assert re.search(r"\\newcommand\{\\Tier\}\{smoke\}", params)
-    assert re.search(r"\\newcommand\{\\NParticles\}\{40 and 80\}", params)
+    ns = [str(n) for n in sorted({j.n_particles for j in smoke_jobs()})]
+    expected = ns[0] if len(ns) == 1 else ", ".join(ns[:-1]) + " and " + ns[-1]
+    assert f"\\newcommand{{\\NParticles}}{{{expected}}}" in params
     assert re.search(r"\\newcommand\{\\Mu\}\{0\.2\}", params)
     score = (workdir / "results" / "paper" / "generated" / "scorecard.tex").read_text()
     n = int(re.search(r"\\ClaimsTotal\}\{(\d+)\}", score).group(1))
