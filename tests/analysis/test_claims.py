@@ -48,9 +48,28 @@ def test_claims_rows_and_files(rheo_fits, tmp_path):
     assert eq["agrees"] == ("yes" if eq["our_value"] <= 2 else "no")
     # synthetic normal_a0.05 differs from mono by 1 % in phi_m: many errors away
     assert by["normal_a0.05 eta_r within error of mono (4 phi)"]["agrees"] == "no"
+    # synthetic phi_m: lognormal 0.3 -> 0.695 > normal 0.2 -> 0.66, so lower viscosity
+    ln = by["lognormal_a0.30 below normal_a0.20 (similar a_max/a_min), phi=0.60"]
+    assert ln["agrees"] == "yes" and ln["our_value"] > 5
     claims.write_claims(rows, tmp_path / "c.csv", tmp_path / "c.tex")
     with open(tmp_path / "c.csv") as fh:
         got = list(csv.DictReader(fh))
     assert list(got[0]) == list(claims.COLUMNS) and len(got) == len(rows)
     tex = (tmp_path / "c.tex").read_text()
     assert tex.startswith(r"\begin{tabular}") and r"eta\_r" in tex
+
+
+def test_finite_size_rows(tmp_path):
+    from polysusp.analysis.campaign import run_path
+    from polysusp.analysis.synthetic import write_synthetic_run
+
+    files = []
+    for case, n in (("normal_a0.20", 30), ("normal_a0.20_N60", 60), ("mono", 30)):
+        for phi in (0.5, 0.6):
+            p = tmp_path / run_path(case, phi, 1, root="runs")
+            write_synthetic_run(p, case, phi, 1, n_particles=n, strain=4.0, noise=0.03)
+            files.append(str(p))
+    rheo = ag.build_rheology(files)
+    rows = {r["claim"]: r for r in claims.claims_table(rheo, fitting.fit_rheology(rheo))}
+    row = rows["normal_a0.20_N60 vs normal_a0.20: eta_r difference at N=60 (2 phi)"]
+    assert np.isfinite(row["our_value"]) and row["agrees"] in ("yes", "no")

@@ -5,7 +5,16 @@ Every row has ``claim``, ``paper_value`` (text as stated in Pednekar et al. 2018
 n/a when the data needed are missing in this tier) and ``criterion`` (the test applied).
 Reductions are ``1 - eta_r / eta_r(mono)`` at the same phi. "Within error" compares with the
 combined standard error sqrt(e1^2 + e2^2): z = |difference| / combined error, and a set of
-points agrees if the RMS of z over the phi values is <= 2.
+points agrees if the RMS of z over the phi values is <= 2. Orderings (minimum eta_r falling
+with delta, phi_m rising with delta, log-normal below normal) agree when the point estimates
+are ordered as in the paper; the value is the smallest step in combined errors.
+
+Rows: zeta of the eta_r minimum per delta (paper 0.65-0.70; parabola in ln eta_r through the
+lowest grid point and its neighbours, error by Monte Carlo); reduction at that minimum for the
+largest delta (> 0.90); reductions of normal 0.2 (~0.50) and log-normal 0.3 (~0.75); alpha
+<= 0.1 within error of mono; each polydisperse case vs its equivalent bidisperse system
+(eta_r, N2, Pi); N-suffixed repeats vs the default N; mono phi_m (0.624); phi_m rising with
+delta at zeta 0.65; the RMS of the phi/phi_m collapse.
 """
 
 from __future__ import annotations
@@ -145,8 +154,8 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
                  for k in range(len(ds_) - 1)]
         rows.append(_row(f"minimum eta_r falls with delta ({', '.join(f'{d:g}' for d in ds_)})",
                          "more pronounced at higher delta", min(steps), math.nan,
-                         min(steps) > -2, "smallest drop between successive delta, in "
-                         "combined errors, > -2"))
+                         min(steps) > 0, "smallest drop between successive delta, in "
+                         "combined errors, > 0"))
     # 4. polydisperse reductions
     for case, paper, target in (("normal_a0.20", "~0.50", 0.50), ("lognormal_a0.30", "~0.75", 0.75)):
         v, e = _point(rheo, case, phi)
@@ -154,6 +163,13 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
         rows.append(_row(f"eta_r reduction from mono, {case}, phi={phi:.2f}", paper, r, re_,
                          abs(r - target) <= 0.10 + 2 * re_,
                          f"|our - {target:.2f}| <= 0.10 + 2 errors"))
+    # 4b. log-normal below normal at similar a_max/a_min (alpha 0.3 vs 0.2)
+    vn, en = _point(rheo, "normal_a0.20", phi)
+    vl, el = _point(rheo, "lognormal_a0.30", phi)
+    z = (vn - vl) / math.hypot(en, el) if np.isfinite(vn) and np.isfinite(vl) else math.nan
+    rows.append(_row(f"lognormal_a0.30 below normal_a0.20 (similar a_max/a_min), phi={phi:.2f}",
+                     "log-normal lower", z, math.nan, z > 0,
+                     "(eta_normal - eta_lognormal) / combined error > 0"))
     # 5. alpha <= 0.1 within error of mono
     for fam in ("normal", "lognormal"):
         for a in (0.05, 0.10):
@@ -172,6 +188,16 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
                 rows.append(_row(f"{c} vs eqbi_{c}: {name} difference ({n} phi)",
                                  "excellent agreement", z, math.nan, z <= 2.0,
                                  "RMS over phi of |difference|/combined error <= 2"))
+    # 6b. finite size: N-suffixed repeats vs the same case at the default N
+    for c in rheo["case"].values:
+        c = str(c)
+        base = c.rsplit("_N", 1)[0]
+        if "_N" in c and base in rheo["case"].values:
+            n = int(float(rheo["n_particles"].sel(case=c)))
+            z, k = rms_z(rheo, c, base)
+            rows.append(_row(f"{c} vs {base}: eta_r difference at N={n} ({k} phi)",
+                             "insensitive to N (2000 vs 1000)", z, math.nan, z <= 2.0,
+                             "RMS over phi of |difference|/combined error <= 2"))
     # 7. fits: monodisperse phi_m, phi_m rising with delta, collapse spread
     if "mono" in fits["case"].values:
         pm = float(fits["phi_m"].sel(case="mono"))
