@@ -47,7 +47,7 @@ def measure(n, p, args):
 
     def pcg(y0, parallel=False):
         y = y0.copy()
-        it, _ = S.pcg(e.D, e.O, e.pi, e.pj, e.active, e.n_active, e.kind, e.adj_ptr,
+        it, _ = S.pcg(e.D, e.C, e.pi, e.pj, e.active, e.n_active, e.kind, e.adj_ptr,
                       e.adj_pair, parallel, e.Dinv, e.b, y, 1e-6, 20000, *w)
         return it
 
@@ -59,7 +59,7 @@ def measure(n, p, args):
     numba.set_num_threads(args.threads)
     t_par, _ = _timed(lambda: pcg(y_prev, True))
     numba.set_num_threads(1)
-    R = S.to_sparse(e.D, e.O, e.pi, e.pj, e.active, e.n_active)
+    R = S.to_sparse(e.D, e.C, e.pi, e.pj, e.active, e.n_active)
     t_lu, _ = _timed(lambda: spla.splu(R).solve(e.b.ravel()), repeat=1)
     try:
         from cholespy import CholeskySolverD, MatrixType

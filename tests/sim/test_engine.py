@@ -110,7 +110,7 @@ def test_two_sphere_squeeze_speed(ai, aj, h, expected):
     e.b[0, 0], e.b[1, 0] = 1.0, -1.0  # push together along x (n points from 0 to 1)
     from polysusp.sim.solver import solve_direct
 
-    Y = solve_direct(e.D, e.O, e.pi, e.pj, e.active, e.n_active, e.b)
+    Y = solve_direct(e.D, e.C, e.pi, e.pj, e.active, e.n_active, e.b)
     w = Y[0, 0] - Y[1, 0]
     assert w == pytest.approx(expected, rel=2e-6)
 

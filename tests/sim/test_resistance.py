@@ -31,12 +31,12 @@ def _two_sphere_system(ai, aj, n, kind=LUB, lam_one=True, sd=0.0, gap=None):
     gaps = np.array([h])
     xi = np.zeros((1, 3))
     D = np.zeros((2, 6, 6))
-    O = np.zeros((1, 6, 6))
+    C = np.zeros((1, 8))
     b = np.zeros((2, 6))
     active = np.zeros(1, dtype=np.int64)
     na = assemble(a, pi, pj, kinds, nvec, dvec, gaps, xi, 1e-3, True, sd, 8.0, np.log(1e3),
-                  2000.0, 1000.0, D, O, b, active)
-    R = to_sparse(D, O, pi, pj, active, na).toarray()
+                  2000.0, 1000.0, D, C, b, active)
+    R = to_sparse(D, C, pi, pj, active, na).toarray()
     return R, b.ravel(), s, n
 
 
@@ -94,29 +94,29 @@ def test_pcg_matches_direct_and_matvec_matches_dense():
     kinds = np.full(M, LUB)
     kinds[::5] = CONTACT
     gaps[::5] *= -0.01
-    D, O, b = np.zeros((N, 6, 6)), np.zeros((M, 6, 6)), np.zeros((N, 6))
+    D, C, b = np.zeros((N, 6, 6)), np.zeros((M, 8)), np.zeros((N, 6))
     active = np.zeros(M, dtype=np.int64)
     na = assemble(a, pi, pj, kinds, nvec, dvec, gaps, np.zeros((M, 3)), 1e-3, True, 1.0, 8.0,
-                  np.log(1e3), 2000.0, 1000.0, D, O, b, active)
-    R = to_sparse(D, O, pi, pj, active, na).toarray()
+                  np.log(1e3), 2000.0, 1000.0, D, C, b, active)
+    R = to_sparse(D, C, pi, pj, active, na).toarray()
     y = rng.normal(size=(N, 6))
     out = np.zeros((N, 6))
-    matvec(D, O, pi, pj, active, na, y, out)
+    matvec(D, C, pi, pj, active, na, y, out)
     np.testing.assert_allclose(out.ravel(), R @ y.ravel(), rtol=1e-12, atol=1e-12)
     adj_ptr, adj_pair = adjacency(pi, pj, N)
     out2 = np.zeros((N, 6))
-    matvec_parallel(D, O, pi, pj, kinds, adj_ptr, adj_pair, y, out2)
+    matvec_parallel(D, C, pi, pj, kinds, adj_ptr, adj_pair, y, out2)
     np.testing.assert_allclose(out2, out, rtol=1e-12, atol=1e-12)
     Dinv = np.zeros_like(D)
     assert block_inverses(D, Dinv) == -1
     ysol = np.zeros((N, 6))
     work = [np.zeros((N, 6)) for _ in range(4)]
-    it, res = pcg(D, O, pi, pj, active, na, kinds, adj_ptr, adj_pair, False, Dinv, b, ysol,
+    it, res = pcg(D, C, pi, pj, active, na, kinds, adj_ptr, adj_pair, False, Dinv, b, ysol,
                   1e-12, 5000, *work)
     assert it > 0 and res < 1e-12
     ypar = np.zeros((N, 6))
-    pcg(D, O, pi, pj, active, na, kinds, adj_ptr, adj_pair, True, Dinv, b, ypar, 1e-12, 5000,
+    pcg(D, C, pi, pj, active, na, kinds, adj_ptr, adj_pair, True, Dinv, b, ypar, 1e-12, 5000,
         *work)
     np.testing.assert_allclose(ypar, ysol, atol=1e-10)
-    np.testing.assert_allclose(ysol, solve_direct(D, O, pi, pj, active, na, b), atol=1e-9)
+    np.testing.assert_allclose(ysol, solve_direct(D, C, pi, pj, active, na, b), atol=1e-9)
     assert np.all(np.linalg.eigvalsh(R) > 0)

@@ -138,7 +138,7 @@ class Engine:
         self.gap = np.zeros(M)
         self.kle = np.zeros(M, dtype=np.int64)
         self.kind = np.zeros(M, dtype=np.int64)
-        self.O = np.zeros((M, 6, 6))
+        self.C = np.zeros((M, 8))  # matrix-free pair blocks (resistance.py)
         self.active = np.zeros(M, dtype=np.int64)
         self.n_active = 0
         self.xi = np.zeros((M, 3))
@@ -193,10 +193,10 @@ class Engine:
         tol = p.solver_tol if tol is None else tol
         self.n_active = assemble(self.a, self.pi, self.pj, self.kind, self.nvec, self.dvec,
                                  self.gap, self.xi, p.roughness, self.tangential, p.sd_coeff,
-                                 self.beta_n, self.beta_t, p.kn, p.kt, self.D, self.O, self.b,
+                                 self.beta_n, self.beta_t, p.kn, p.kt, self.D, self.C, self.b,
                                  self.active)
         if p.solver == "direct":
-            self.Y = _solver.solve_direct(self.D, self.O, self.pi, self.pj, self.active,
+            self.Y = _solver.solve_direct(self.D, self.C, self.pi, self.pj, self.active,
                                           self.n_active, self.b)
             self.last_iterations = 1
         else:
@@ -206,7 +206,7 @@ class Engine:
                     f"resistance block of particle {bad} is not positive definite at strain "
                     f"{self.strain:.6g} (step {self.n_steps}); this signals a bug or NaN input")
             r, z, pp, q = self._work
-            it, res = _solver.pcg(self.D, self.O, self.pi, self.pj, self.active, self.n_active,
+            it, res = _solver.pcg(self.D, self.C, self.pi, self.pj, self.active, self.n_active,
                                   self.kind, self.adj_ptr, self.adj_pair, self.parallel,
                                   self.Dinv, self.b, self.Y, tol, p.solver_maxiter,
                                   r, z, pp, q)

@@ -1,9 +1,12 @@
 """Assembly of the 6N x 6N resistance matrix R_FU and the right-hand side (model.md 3.5-3.11, 5.2).
 
-Block-sparse storage: ``D`` (N,6,6) diagonal blocks (one-body drag + the ii/jj blocks of all
-pairs of a particle) and ``O`` (M,6,6) one off-diagonal block per listed pair p = (i, j),
-rows i, columns j; block (j, i) = O[p]^T. Only pairs listed in ``active[:n_active]`` carry a
-block. DOF order per particle (V_x, V_y, V_z, W_x, W_y, W_z), non-affine velocities.
+Block-sparse storage: ``D`` (N,6,6) explicit diagonal blocks (one-body drag + the ii/jj
+blocks of all pairs of a particle) and, matrix-free, ``C`` (M,8) the eight numbers that fix
+the off-diagonal block of pair p = (i, j): (X, Y, b_i, b_j, c_ij, n_x, n_y, n_z); the block
+(rows i, columns j) is [[-A, b_j K], [b_i K, c_ij P]] with A = X nn + Y P, K = [n]_x, and
+block (j, i) is its transpose (model.md 3.5). 64 bytes per pair instead of 288: the
+matrix-vector product streams a quarter of the memory. Only pairs listed in
+``active[:n_active]`` carry a block. DOF order per particle (V_x, V_y, V_z, W_x, W_y, W_z), non-affine velocities.
 
 RHS ``b`` (N,6) = strain forcing R_FE:E of lubricated pairs + contact springs + affine part
 of the contact dashpot (LF_DEM's form: its torque acts at the contact point, model.md 3.11).
@@ -19,8 +22,8 @@ from .lubrication import gap_factors, resistance_coefficients
 
 
 @njit(cache=True, inline="always")
-def _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj):
-    """Add the pair's 12x12 block (model.md 3.5) into D[i], D[j] and set O[p]."""
+def _add_pair_blocks(D, C, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj):
+    """Add the pair's 12x12 block (model.md 3.5) into D[i], D[j]; store its coefficients in C[p]."""
     n = (nx, ny, nz)
     for r in range(3):
         for c in range(3):
@@ -50,10 +53,14 @@ def _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj):
             D[j, r, c + 3] -= bj * K
             D[j, r + 3, c] += bj * K
             D[j, r + 3, c + 3] += cjj * pp
-            O[p, r, c] = -A
-            O[p, r, c + 3] = bj * K
-            O[p, r + 3, c] = bi * K
-            O[p, r + 3, c + 3] = cij * pp
+    C[p, 0] = X
+    C[p, 1] = Y
+    C[p, 2] = bi
+    C[p, 3] = bj
+    C[p, 4] = cij
+    C[p, 5] = nx
+    C[p, 6] = ny
+    C[p, 7] = nz
 
 
 @njit(cache=True, inline="always")
@@ -75,8 +82,8 @@ def _add_pair_load(b, i, j, fx, fy, fz, tx, ty, tz, ci, cj):
 
 @njit(cache=True)
 def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coeff,
-             beta_n, beta_t, kn, kt, D, O, b, active):
-    """Fill D, O, b and the active-pair list in place; return the number of active pairs."""
+             beta_n, beta_t, kn, kt, D, C, b, active):
+    """Fill D, C, b and the active-pair list in place; return the number of active pairs."""
     N = a.shape[0]
     for i in range(N):
         for r in range(6):
@@ -108,7 +115,7 @@ def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coe
         else:
             lam_x, lam_y = beta_n, beta_t
         X, Y, bi, bj, cii, cij, cjj = resistance_coefficients(ai, aj, lam_x, lam_y)
-        _add_pair_blocks(D, O, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj)
+        _add_pair_blocks(D, C, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj)
         active[n_active] = p
         n_active += 1
         if kd == LUB:
