@@ -36,6 +36,7 @@ figures:
     delta: 3
     phis: null               # null: every simulated phi >= phi_min
     phi_min: 0.5
+    min_zetas: 2             # a phi needs at least this many zeta values to be drawn
   pair_distribution:         # figure 4
     delta: 2
     zetas: [0.15, 0.35, 0.5, 0.65, 0.85]

@@ -111,3 +111,13 @@ def test_collapse_poly_notes_unfitted_cases(rheology, fits):
     p = collapse_poly.prepare(rheology, fits.drop_sel(case=["normal_a0.05", "normal_a0.10"]))
     assert "no Maron-Pierce fit (not shown): normal_a0.05, normal_a0.10" in p["notes"]
     assert "normal_a0.15" in [s["case"] for s in p["series"]]
+
+
+def test_bidisperse_rheology_skips_phi_with_one_zeta(rheology):
+    keep = [c for c in rheology["case"].values if not c.startswith("bi_d3")] + ["bi_d3_z0.65"]
+    two = rheology.sel(case=keep + ["bi_d3_z0.35"])
+    one = two.copy(deep=True)
+    one["mask"].loc[{"case": "bi_d3_z0.35", "phi": 0.5}] = False
+    p = bidisperse_rheology.prepare(one, delta=3)
+    assert 0.5 not in p["panels"]["eta_r"] and 0.55 in p["panels"]["eta_r"]
+    assert any("phi = 0.5 not drawn: fewer than 2 values of zeta" in n for n in p["notes"])

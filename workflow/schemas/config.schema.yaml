@@ -456,6 +456,11 @@ properties:
             description: Smallest phi drawn when phis is null.
             type: number
             default: 0.5
+          min_zetas:
+            description: A phi is drawn only if at least this many values of zeta were simulated.
+            type: integer
+            minimum: 1
+            default: 2
       pair_distribution:
         description: Figure 4, pair distribution functions.
         type: object

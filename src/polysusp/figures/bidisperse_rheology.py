@@ -15,8 +15,10 @@ from . import select, style
 from .eta_zeta import curve
 
 
-def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 0.5) -> dict:
-    """``panels[q][phi]`` = curve dict (zeta, value, err, case) for q in eta_r, N1, N2, Pi."""
+def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 0.5,
+            min_zetas: int = 2) -> dict:
+    """``panels[q][phi]`` = curve dict (zeta, value, err, case) for q in eta_r, N1, N2, Pi;
+    a phi is drawn only where at least ``min_zetas`` bidisperse zeta values were simulated."""
     for q in select.QUANTITIES:
         select.require(rheology, (q, f"{q}_err"), "rheology dataset")
     notes: list[str] = []
@@ -31,20 +33,26 @@ def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 
     if phis is None:
         phis = [p for p in all_phi if p >= phi_min - 1e-9]
     panels = {q: {} for q in select.QUANTITIES}
-    missing = []
+    missing, sparse = [], []
     for phi in phis:
         i = select.nearest(all_phi, phi, 1e-6)
         if i is None:
             missing.append(phi)
             continue
-        for q in select.QUANTITIES:
-            c = curve(rheology, delta, float(all_phi[i]), q)
-            if np.any(c["case"] != "mono"):
-                panels[q][float(all_phi[i])] = c
-        if float(all_phi[i]) not in panels["eta_r"]:
+        n_bi = int(np.sum(curve(rheology, delta, float(all_phi[i]))["case"] != "mono"))
+        if n_bi == 0:
             missing.append(phi)
+            continue
+        if n_bi < min_zetas:
+            sparse.append(phi)
+            continue
+        for q in select.QUANTITIES:
+            panels[q][float(all_phi[i])] = curve(rheology, delta, float(all_phi[i]), q)
     if missing:
         notes.append(f"no delta = {delta:g} runs at phi = " + ", ".join(f"{p:g}" for p in missing))
+    if sparse:
+        notes.append(f"phi = {', '.join(f'{p:g}' for p in sparse)} not drawn: fewer than "
+                     f"{min_zetas} values of zeta")
     return {"delta": float(delta), "panels": panels, "notes": notes}
 
 
