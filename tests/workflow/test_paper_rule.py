@@ -95,3 +95,34 @@ def test_numbers_come_from_the_campaign(workdir):
     n = int(re.search(r"\\ClaimsTotal\}\{(\d+)\}", score).group(1))
     assert n == len((workdir / "results" / "tables" / "claims.csv").read_text()
                     .strip().splitlines()) - 1
+
+
+@pytest.fixture(scope="module")
+def smoke_run(tmp_path_factory):
+    """The whole smoke tier, simulations included, up to the paper (a few CPU minutes)."""
+    tmp = tmp_path_factory.mktemp("smoke_paper")
+    run_snakemake(tmp, {"tier": "smoke"}, ["paper", "figures"])
+    return tmp
+
+
+@pytest.mark.slow
+def test_smoke_tier_paper_pdf(smoke_run):
+    """End to end on the smoke tier: every caption in the PDF, a clean LaTeX log, every
+    figure file, and the scorecard counts equal to the claims table's verdicts."""
+    pdf = smoke_run / "results" / "paper" / "paper.pdf"
+    assert latex.missing_captions(REPO / "paper" / "paper.tex", pdf) == []
+    log = (smoke_run / "results" / "paper" / "build" / "paper.log").read_text(errors="replace")
+    assert latex.log_problems(log) == []
+    for name in FIGURES + ["psd_pdf", "psd_hist"]:
+        assert (smoke_run / "results" / "figures" / f"{name}.png").stat().st_size > 20_000
+    rows = (smoke_run / "results" / "tables" / "claims.csv").read_text().strip().splitlines()
+    score = (smoke_run / "results" / "paper" / "generated" / "scorecard.tex").read_text()
+    assert f"\\newcommand{{\\ClaimsTotal}}{{{len(rows) - 1}}}" in score
+
+
+@pytest.mark.slow
+def test_smoke_tier_report(smoke_run):
+    run_snakemake(smoke_run, {"tier": "smoke"}, ["paper", "figures"],
+                  extra_args=["--report", "results/report.html"])
+    html = (smoke_run / "results" / "report.html").read_text(errors="replace")
+    assert all(f"Figure {n}." in html for n in ("1", "2", "3", "4", "5", "7", "9", "10"))
