@@ -11,7 +11,8 @@ a cluster without accounting database adds on the command line: the partition
 fails without slurmdbd and the plugin would poll forever) and a short first status check.
 Proof that the jobs went through SLURM: the ``squeue --states=all`` history has one COMPLETED
 record per cluster job, named with the run's UUID, whose time limit is the runtime the rule asked
-for, and the job ids match the plugin's per-job log files.
+for, and the job ids match the plugin's per-job log files. A localrule (table1) is built in the
+same run and must have no SLURM record.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ import pytest
 import yaml
 
 pytestmark = [pytest.mark.slurm, pytest.mark.workflow]
+LOCAL_TARGET = ("table1", "results/tables/table1.tex")  # a localrule (workflow/rules/cluster.smk)
 
 REPO = Path(__file__).resolve().parents[2]
 TIMEOUT_S = 360  # whole Snakemake run, sent SIGINT after this (SIGTERM does not stop it)
@@ -135,7 +137,7 @@ def test_smoke_jobs_run_through_slurm(cluster, tmp_path):
         "--slurm-status-command", "squeue",
         "--slurm-init-seconds-before-status-checks", "2",
         "--slurm-keep-successful-logs",
-        "results/datasets/rheology.nc",
+        "results/datasets/rheology.nc", LOCAL_TARGET[0],
         "--configfile", str(REPO / "config" / "smoke.yaml"), str(cfg),
     ]
     proc = subprocess.run(cmd, capture_output=True, text=True, check=False,
@@ -162,6 +164,8 @@ def test_smoke_jobs_run_through_slurm(cluster, tmp_path):
         assert m, f"unexpected SLURM job comment {r['comment']!r}"
         by_rule.setdefault(m.group(1), []).append((jid, r))
     assert len(by_rule.get("simulate", [])) == 2, new
+    assert LOCAL_TARGET[0] not in by_rule, "a localrule must run where Snakemake runs"
+    assert (tmp_path / LOCAL_TARGET[1]).stat().st_size > 0
     assert len(by_rule.get("aggregate_rheology", [])) == 1, new
     assert {r["state"] for r in new.values()} == {"COMPLETED"}, new
     assert len({r["name"] for r in new.values()}) == 1, "jobs of one run share its UUID"
