@@ -126,6 +126,21 @@ def test_overlapping_particles(tmp_path, capsys):
     _assert_clean(rc, err, out, "overlap")
 
 
+@pytest.mark.parametrize("overlap, ok", [(0.01, True), (0.049, True), (0.051, False), (0.3, False)])
+def test_overlap_tolerance(tmp_path, overlap, ok):
+    """Overlaps up to 5 % of a_i + a_j are accepted (relaxed LF_DEM output), more refused."""
+    x, a, box, phi = _base_config()
+    x = x.copy()
+    gap = (a[0] + a[1]) * (1.0 - overlap)  # particles 0 and 1 along z (team axes)
+    x[1] = x[0] + np.array([0.0, 0.0, gap])
+    sim_io.write_lfdem_config(tmp_path / "c.dat", x, a, box, phi)
+    if ok:
+        sim_io.read_lfdem_config(tmp_path / "c.dat")
+    else:
+        with pytest.raises(UserError, match="overlap"):
+            sim_io.read_lfdem_config(tmp_path / "c.dat")
+
+
 def test_header_volume_fraction_disagrees(tmp_path, capsys):
     lines = _lines(tmp_path)
     head = lines[1].split()
