@@ -134,6 +134,8 @@ def test_smoke_jobs_run_through_slurm(cluster, tmp_path):
         "--workflow-profile", str(REPO / "workflow" / "profiles" / "slurm"),
         "--jobs", "4", "--retries", "0", "--latency-wait", "5",
         "--default-resources", f"slurm_partition={cluster['partition']}",
+        # the profile's SIGTERM 5 min before the limit is for long runs; smoke runs ask for 2 min
+        "--set-resources", "simulate:slurm_extra=''",
         "--slurm-status-command", "squeue",
         "--slurm-init-seconds-before-status-checks", "2",
         "--slurm-keep-successful-logs",

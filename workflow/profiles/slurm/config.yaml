@@ -32,6 +32,16 @@ latency-wait: 60
 show-failed-logs: true
 # print each job's command (the polysusp simulate call with all its options)
 printshellcmds: true
+# SIGTERM to each simulate job 5 min (SLURM's timer: up to 6 min) before its time limit:
+# polysusp simulate writes its checkpoint and exits, and the retry (asking for twice the
+# runtime) resumes from it. Without this, a run that ends in the seconds between the limit and
+# SLURM's kill is reported TIMEOUT, its finished run file deleted and it starts again from
+# strain 0 (measured; README). Jobs asking for less than ~6 min (the smoke tier) must drop it:
+#   --set-resources "simulate:slurm_extra=''"
+# A --set-resources on the command line replaces this whole key: repeat the entry there.
+set-resources:
+  simulate:
+    slurm_extra: "'--signal=TERM@300'"
 # be kind to the scheduler: at most 5 sbatch calls per second (status queries are already
 # spaced by the plugin: 40 s after submission, then 10 s longer each time nothing finished)
 max-jobs-per-second: 5
