@@ -192,10 +192,6 @@ def test_real_process_exit_status_and_single_line(tmp_path):
     assert not out.exists()
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "polysusp.sim.io.read_lfdem_config calls int(np1) before checking that the header counts "
-    "are finite: a header 'nan'/'inf' count raises ValueError/OverflowError (a traceback); "
-    "check math.isfinite(np1) and math.isfinite(np2) first"))
 @pytest.mark.parametrize("count", ["nan", "inf"])
 def test_non_finite_header_count(tmp_path, capsys, count):
     lines = _lines(tmp_path)
@@ -209,9 +205,6 @@ def test_non_finite_header_count(tmp_path, capsys, count):
 # ------------------------------------------------------------------ fuzz: LF_DEM reader
 TOKENS = st.sampled_from(["nan", "inf", "-inf", "-1", "0", "1e400", "-0", "abc", "", "1,5",
                           "0x10", "2", "7", "3.5", "1e-300", "#", "\t", "1 2"])
-#: non-finite particle counts in the header crash the reader today (see the xfail test below);
-#: the fuzz leaves them to that test. Remove this when read_lfdem_config checks them.
-NONFINITE = {"nan", "inf", "-inf", "1e400"}
 
 
 @st.composite
@@ -226,8 +219,6 @@ def mutated_config_text(draw):
         if kind == "token" and lines[i]:
             j = draw(st.integers(0, len(lines[i]) - 1))
             token = draw(TOKENS)
-            if i == 1 and j in (1, 2) and token in NONFINITE:  # np1, np2 of the header
-                token = "-1"
             lines[i][j] = token
         elif kind == "drop":
             del lines[i]

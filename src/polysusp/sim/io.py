@@ -110,7 +110,8 @@ def read_lfdem_config(path, max_overlap: float = 0.05) -> dict:
         )
     hv = hv + [0.0] * (9 - len(hv))
     np1, np2, vf, lx, ly, lz, vf1, vf2, disp = hv[:9]
-    if np1 != int(np1) or np2 != int(np2) or np1 < 0 or np2 < 0:
+    if (not (math.isfinite(np1) and math.isfinite(np2)) or np1 != int(np1) or np2 != int(np2)
+            or np1 < 0 or np2 < 0):
         raise UserError(f"{path}, line {hn}: np1 and np2 must be non-negative integers.")
     if min(lx, ly, lz) <= 0 or not all(map(math.isfinite, (lx, ly, lz))):
         raise UserError(f"{path}, line {hn}: box sizes lx ly lz must be positive.")
