@@ -342,6 +342,8 @@ properties:
           phi:
             description: Volume fraction of the per-particle stress figure (paper 0.6).
             type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 0.74
             default: 0.6
       pair_distribution:
         description: Runs feeding pair_distribution.nc (bidisperse cases of one delta at one phi).
@@ -356,6 +358,8 @@ properties:
           phi:
             description: Volume fraction of the pair-distribution figure (paper 0.6).
             type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 0.74
             default: 0.6
       fit_min_points:
         description: Fewest volume fractions for a Maron-Pierce fit of a case.
@@ -371,6 +375,8 @@ properties:
           phi:
             description: Volume fraction of the reductions and the zeta minimum (paper 0.6).
             type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 0.74
             default: 0.6
           deltas:
             description: Size ratios of the zeta-minimum claims (paper 2, 3, 4).

@@ -278,7 +278,9 @@ def expand_campaign(config: dict) -> list[Job]:
                             f"{old.group!r} and {gname!r} with different strain/transient; "
                             "make them agree"
                         )
-    return _raise_small_boxes([jobs[k] for k in sorted(jobs)], default_n)
+    out = _raise_small_boxes([jobs[k] for k in sorted(jobs)], default_n)
+    _check_feasible(out, config.get("psd") or {})
+    return out
 
 
 #: the engine refuses boxes shorter than this many (inflated) largest radii
@@ -318,6 +320,37 @@ def _raise_small_boxes(jobs: list[Job], default_n: int) -> list[Job]:
         n = max(j.n_particles, need.get(j.case, 0))
         out.append(j if n == j.n_particles else replace(j, n_particles=n))
     return out
+
+
+def _check_feasible(jobs: list[Job], psd: dict) -> None:
+    """Refuse at parse time what a job would refuse later (one UserError naming the case):
+    a polydisperse alpha outside the configured truncation window (polysusp.psd.sampling),
+    and a monodisperse box shorter than :data:`BOX_RADII` radii (polysusp.sim.initial).
+    Bidisperse N is sized by :func:`_raise_small_boxes`; a polydisperse sample's largest
+    radius is only known after sampling, so its box is checked by the simulate job."""
+    from ..psd.sampling import MAX_SIZE_RATIO, MAX_TRUNCATED_MASS, RESOLUTION, make_grid
+
+    ratio = float(psd.get("max_size_ratio", MAX_SIZE_RATIO))
+    mass = float(psd.get("max_truncated_mass", MAX_TRUNCATED_MASS))
+    checked: set[tuple] = set()
+    for j in jobs:
+        info = parse_case(j.case)
+        family = info["family"]
+        if family in ("normal", "lognormal", "eqbi_normal", "eqbi_lognormal"):
+            key = (family.removeprefix("eqbi_"), info["alpha"])
+            if key not in checked:
+                checked.add(key)
+                try:
+                    make_grid(key[0], key[1], RESOLUTION, ratio, mass)
+                except UserError as exc:
+                    raise UserError(f"case {j.case}: {exc}") from None
+        elif family == "mono":
+            side = (4.0 / 3.0 * np.pi * j.n_particles / j.phi) ** (1.0 / 3.0)
+            if side < BOX_RADII:
+                raise UserError(
+                    f"case {j.case} at phi={j.phi_str} with N={j.n_particles} particles gives a "
+                    f"box of {side:.2f} radii, shorter than {BOX_RADII:.2f}; use more particles "
+                    "(simulation.n_particles)")
 
 
 def job_index(jobs: list[Job]) -> dict[tuple[str, str, int], Job]:
