@@ -45,7 +45,7 @@ rule simulate:
         " --seed {wildcards.seed} --strain {params.run[strain]}"
         " --transient {params.run[transient]} --sample-interval {params.run[sample_interval]}"
         " --snapshots {params.run[snapshots]} --threads {threads} {params.run[model_args]}"
-        " --checkpoint-every {params.run[checkpoint_every]} --resume -o {output} > {log} 2>&1"
+        " --checkpoint-every {params.run[checkpoint_every]} --resume -o {output} >> {log} 2>&1"
 
 
 rule runs:
