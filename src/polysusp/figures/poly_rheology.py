@@ -112,7 +112,4 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
 
 def make(rheology: str, out_pdf: str, out_png: str, **options) -> dict:
     """Read ``rheology.nc``, prepare and plot; returns the prepared data."""
-    with xr.open_dataset(rheology) as ds:
-        prepared = prepare(ds.load(), **options)
-    plot(prepared, out_pdf, out_png)
-    return prepared
+    return style.make_from_dataset(rheology, prepare, plot, out_pdf, out_png, **options)

@@ -208,3 +208,14 @@ def figure_note(fig, notes) -> None:
     if notes:
         fig.text(0.5, -0.01, "Note: " + "; ".join(notes), ha="center", va="top", fontsize=6.5,
                  color="#A00000", wrap=True)
+
+
+def make_from_dataset(path, prepare, plot, out_pdf, out_png, **options) -> dict:
+    """Open the dataset at ``path``, ``prepare(ds, **options)``, ``plot`` it; return the
+    prepared data (the common body of the figures' ``make`` functions)."""
+    import xarray as xr
+
+    with xr.open_dataset(path) as ds:
+        prepared = prepare(ds.load(), **options)
+    plot(prepared, out_pdf, out_png)
+    return prepared
