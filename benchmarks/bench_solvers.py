@@ -47,8 +47,9 @@ def measure(n, p, args):
 
     def pcg(y0, parallel=False):
         y = y0.copy()
-        it, _ = S.pcg(e.D, e.C, e.pi, e.pj, e.active, e.n_active, e.kind, e.adj_ptr,
-                      e.adj_pair, parallel, e.Dinv, e.b, y, 1e-6, 20000, *w)
+        buf = np.zeros((args.threads if parallel else 1, e.N, 6))
+        it, _ = S.pcg(e.D, e.C, e.pi, e.pj, e.active, e.n_active, buf, e.Dinv, e.b, y, 1e-6,
+                      20000, *w)
         return it
 
     t_cold, it_cold = _timed(lambda: pcg(np.zeros_like(y_ref)))

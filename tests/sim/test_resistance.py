@@ -6,7 +6,6 @@ import pytest
 from polysusp.sim.geometry import CONTACT, LUB
 from polysusp.sim.resistance import assemble
 from polysusp.sim.solver import (
-    adjacency,
     block_inverses,
     matvec,
     matvec_parallel,
@@ -103,19 +102,18 @@ def test_pcg_matches_direct_and_matvec_matches_dense():
     out = np.zeros((N, 6))
     matvec(D, C, pi, pj, active, na, y, out)
     np.testing.assert_allclose(out.ravel(), R @ y.ravel(), rtol=1e-12, atol=1e-12)
-    adj_ptr, adj_pair = adjacency(pi, pj, N)
     out2 = np.zeros((N, 6))
-    matvec_parallel(D, C, pi, pj, kinds, adj_ptr, adj_pair, y, out2)
+    matvec_parallel(D, C, pi, pj, active, na, y, out2, np.zeros((2, N, 6)))
     np.testing.assert_allclose(out2, out, rtol=1e-12, atol=1e-12)
     Dinv = np.zeros_like(D)
     assert block_inverses(D, Dinv) == -1
     ysol = np.zeros((N, 6))
     work = [np.zeros((N, 6)) for _ in range(4)]
-    it, res = pcg(D, C, pi, pj, active, na, kinds, adj_ptr, adj_pair, False, Dinv, b, ysol,
+    it, res = pcg(D, C, pi, pj, active, na, np.zeros((1, N, 6)), Dinv, b, ysol,
                   1e-12, 5000, *work)
     assert it > 0 and res < 1e-12
     ypar = np.zeros((N, 6))
-    pcg(D, C, pi, pj, active, na, kinds, adj_ptr, adj_pair, True, Dinv, b, ypar, 1e-12, 5000,
+    pcg(D, C, pi, pj, active, na, np.zeros((2, N, 6)), Dinv, b, ypar, 1e-12, 5000,
         *work)
     np.testing.assert_allclose(ypar, ysol, atol=1e-10)
     np.testing.assert_allclose(ysol, solve_direct(D, C, pi, pj, active, na, b), atol=1e-9)

@@ -97,9 +97,11 @@ class Engine:
         self.beta_n = params.dashpot_normal
         self.beta_t = params.dashpot_tangential
         self.volume = self.box[0] * self.box[1] * self.box[2]
+        threads = max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS))
         self.parallel = threads > 1
         if self.parallel:
-            numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
+            numba.set_num_threads(threads)
+        self._buf = np.zeros((threads, N, 6))  # per-thread partial products (solver.py)
         self.V = np.zeros((N, 3))
         self.W = np.zeros((N, 3))
         self.Y = np.zeros((N, 6))  # last solution (warm start)
@@ -144,7 +146,6 @@ class Engine:
         self.xi = np.zeros((M, 3))
         self.xi0 = np.zeros((M, 3))
         self.in_contact = np.zeros(M, dtype=np.uint8)
-        self.adj_ptr, self.adj_pair = _solver.adjacency(self.pi, self.pj, self.N)
 
     def set_stiffness(self, kn: float, kt: float | None = None) -> None:
         """Change the contact springs (and the kn-dependent normal dashpot) mid-run."""
@@ -207,7 +208,7 @@ class Engine:
                     f"{self.strain:.6g} (step {self.n_steps}); this signals a bug or NaN input")
             r, z, pp, q = self._work
             it, res = _solver.pcg(self.D, self.C, self.pi, self.pj, self.active, self.n_active,
-                                  self.kind, self.adj_ptr, self.adj_pair, self.parallel,
+                                  self._buf,
                                   self.Dinv, self.b, self.Y, tol, p.solver_maxiter,
                                   r, z, pp, q)
             if it < 0:

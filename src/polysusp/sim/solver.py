@@ -102,27 +102,88 @@ def matvec(D, C, pi, pj, active, n_active, y, out):
 
 
 @njit(cache=True, parallel=True)
-def matvec_parallel(D, C, pi, pj, kind, adj_ptr, adj_pair, y, out):
-    """out = R y gathered one particle row at a time over numba threads.
-
-    ``adj_ptr``/``adj_pair``: CSR list of the pairs of each particle (see :func:`adjacency`);
-    pairs of kind 0 (beyond the lubrication range) carry no block and are skipped.
+def matvec_parallel(D, C, pi, pj, active, n_active, y, out, buf):
+    """out = R y over numba threads: the active pairs are split into one chunk per slice of
+    ``buf`` (T, N, 6); each thread scatters its chunk into its own slice, then the rows
+    (diagonal block + the T partial sums) are formed in parallel. Same flops as :func:`matvec`.
     """
+    T = buf.shape[0]
+    chunk = (n_active + T - 1) // T
+    for t in prange(T):
+        acc_i = np.zeros(6)
+        acc_j = np.zeros(6)
+        part = buf[t]
+        part[:, :] = 0.0
+        for q in range(t * chunk, min((t + 1) * chunk, n_active)):
+            p = active[q]
+            i = pi[p]
+            j = pj[p]
+            for r in range(6):
+                acc_i[r] = 0.0
+                acc_j[r] = 0.0
+            _pair_product(C, p, y, j, C[p, 3], C[p, 2], acc_i)
+            _pair_product(C, p, y, i, -C[p, 2], -C[p, 3], acc_j)
+            for r in range(6):
+                part[i, r] += acc_i[r]
+                part[j, r] += acc_j[r]
     for i in prange(D.shape[0]):
-        acc = np.zeros(6)
         for r in range(6):
+            s = 0.0
             for c in range(6):
-                acc[r] += D[i, r, c] * y[i, c]
-        for k in range(adj_ptr[i], adj_ptr[i + 1]):
-            p = adj_pair[k]
-            if kind[p] == 0:
-                continue
-            if pi[p] == i:
-                _pair_product(C, p, y, pj[p], C[p, 3], C[p, 2], acc)
-            else:
-                _pair_product(C, p, y, pi[p], -C[p, 2], -C[p, 3], acc)
-        for r in range(6):
-            out[i, r] = acc[r]
+                s += D[i, r, c] * y[i, c]
+            for t in range(T):
+                s += buf[t, i, r]
+            out[i, r] = s
+
+
+@njit(cache=True, parallel=True)
+def _dot_parallel(u, v):
+    s = 0.0
+    for i in prange(u.shape[0]):
+        for a in range(6):
+            s += u[i, a] * v[i, a]
+    return s
+
+
+@njit(cache=True, parallel=True)
+def _precondition_parallel(Dinv, r, z):
+    """z = Dinv r; return r.z (threads)."""
+    rz = 0.0
+    for i in prange(Dinv.shape[0]):
+        for a in range(6):
+            s = 0.0
+            for c in range(6):
+                s += Dinv[i, a, c] * r[i, c]
+            z[i, a] = s
+            rz += r[i, a] * s
+    return rz
+
+
+@njit(cache=True, parallel=True)
+def _update_precondition_parallel(y, p, r, q, alpha, Dinv, z):
+    """y += alpha p; r -= alpha q; z = Dinv r; return (|r|^2, r.z) in one pass (threads)."""
+    rr = 0.0
+    rz = 0.0
+    for i in prange(y.shape[0]):
+        for a in range(6):
+            y[i, a] += alpha * p[i, a]
+            r[i, a] -= alpha * q[i, a]
+            rr += r[i, a] * r[i, a]
+        for a in range(6):
+            s = 0.0
+            for c in range(6):
+                s += Dinv[i, a, c] * r[i, c]
+            z[i, a] = s
+            rz += r[i, a] * s
+    return rr, rz
+
+
+@njit(cache=True, parallel=True)
+def _direction_parallel(p, z, beta):
+    """p = z + beta p (threads)."""
+    for i in prange(p.shape[0]):
+        for a in range(6):
+            p[i, a] = z[i, a] + beta * p[i, a]
 
 
 @njit(cache=True)
@@ -145,70 +206,80 @@ def _dot(u, v):
 
 
 @njit(cache=True)
-def _apply(D, C, pi, pj, active, n_active, kind, adj_ptr, adj_pair, y, out, parallel):
-    if parallel:
-        matvec_parallel(D, C, pi, pj, kind, adj_ptr, adj_pair, y, out)
+def _update(y, p, r, q, alpha):
+    """y += alpha p; r -= alpha q; return |r|^2."""
+    rr = 0.0
+    for i in range(y.shape[0]):
+        for a in range(6):
+            y[i, a] += alpha * p[i, a]
+            r[i, a] -= alpha * q[i, a]
+            rr += r[i, a] * r[i, a]
+    return rr
+
+
+@njit(cache=True)
+def _direction(p, z, beta):
+    """p = z + beta p."""
+    for i in range(p.shape[0]):
+        for a in range(6):
+            p[i, a] = z[i, a] + beta * p[i, a]
+
+
+@njit(cache=True)
+def _apply(D, C, pi, pj, active, n_active, y, out, buf):
+    if buf.shape[0] > 1:
+        matvec_parallel(D, C, pi, pj, active, n_active, y, out, buf)
     else:
         matvec(D, C, pi, pj, active, n_active, y, out)
 
 
 @njit(cache=True)
-def pcg(D, C, pi, pj, active, n_active, kind, adj_ptr, adj_pair, parallel, Dinv, b, y, tol,
-        maxiter, r, z, p, q):
+def pcg(D, C, pi, pj, active, n_active, buf, Dinv, b, y, tol, maxiter, r, z, p, q):
     """Block-Jacobi preconditioned CG; y holds the initial guess and receives the solution.
 
-    ``parallel`` selects the threaded matrix-vector product (needs ``adj_ptr``/``adj_pair``).
-    Returns (iterations, relative residual); iterations = -1 if not converged in maxiter.
+    ``buf`` (T, N, 6): T > 1 runs the work on numba threads with fused kernels (four parallel
+    regions per iteration); a (1, N, 6) buffer selects the serial kernels. Returns
+    (iterations, relative residual); iterations = -1 if not converged in maxiter.
     """
-    bnorm = math.sqrt(_dot(b, b))
+    par = buf.shape[0] > 1
+    bnorm = math.sqrt(_dot_parallel(b, b) if par else _dot(b, b))
     if bnorm == 0.0:
         y[:, :] = 0.0
         return 0, 0.0
-    _apply(D, C, pi, pj, active, n_active, kind, adj_ptr, adj_pair, y, q, parallel)
+    _apply(D, C, pi, pj, active, n_active, y, q, buf)
     for i in range(y.shape[0]):
         for a in range(6):
             r[i, a] = b[i, a] - q[i, a]
     rnorm = math.sqrt(_dot(r, r))
     if rnorm <= tol * bnorm:
         return 0, rnorm / bnorm
-    _precondition(Dinv, r, z)
+    if par:
+        rz = _precondition_parallel(Dinv, r, z)
+    else:
+        _precondition(Dinv, r, z)
+        rz = _dot(r, z)
     p[:, :] = z
-    rz = _dot(r, z)
     for it in range(1, maxiter + 1):
-        _apply(D, C, pi, pj, active, n_active, kind, adj_ptr, adj_pair, p, q, parallel)
-        pq = _dot(p, q)
+        _apply(D, C, pi, pj, active, n_active, p, q, buf)
+        pq = _dot_parallel(p, q) if par else _dot(p, q)
         if pq <= 0.0:
             return -1, rnorm / bnorm
         alpha = rz / pq
-        rr = 0.0
-        for i in range(y.shape[0]):
-            for a in range(6):
-                y[i, a] += alpha * p[i, a]
-                r[i, a] -= alpha * q[i, a]
-                rr += r[i, a] * r[i, a]
-        rnorm = math.sqrt(rr)
-        if rnorm <= tol * bnorm:
-            return it, rnorm / bnorm
-        _precondition(Dinv, r, z)
-        rz_new = _dot(r, z)
-        beta = rz_new / rz
+        if par:
+            rr, rz_new = _update_precondition_parallel(y, p, r, q, alpha, Dinv, z)
+            rnorm = math.sqrt(rr)
+            if rnorm <= tol * bnorm:
+                return it, rnorm / bnorm
+            _direction_parallel(p, z, rz_new / rz)
+        else:
+            rnorm = math.sqrt(_update(y, p, r, q, alpha))
+            if rnorm <= tol * bnorm:
+                return it, rnorm / bnorm
+            _precondition(Dinv, r, z)
+            rz_new = _dot(r, z)
+            _direction(p, z, rz_new / rz)
         rz = rz_new
-        for i in range(y.shape[0]):
-            for a in range(6):
-                p[i, a] = z[i, a] + beta * p[i, a]
     return -1, rnorm / bnorm
-
-
-def adjacency(pi, pj, n):
-    """CSR lists of the pairs of each particle: (adj_ptr (n+1,), adj_pair)."""
-    ends = np.concatenate([pi, pj])
-    pairs = np.concatenate([np.arange(pi.size), np.arange(pj.size)])
-    order = np.argsort(ends, kind="stable")
-    adj_pair = np.ascontiguousarray(pairs[order], dtype=np.int64)
-    counts = np.bincount(ends, minlength=n)
-    adj_ptr = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(counts, out=adj_ptr[1:])
-    return adj_ptr, adj_pair
 
 
 def pair_blocks(C) -> np.ndarray:
