@@ -110,7 +110,7 @@ def _random_broken_configs(n: int, seed: int = 7) -> dict:
 RANDOM = _random_broken_configs(2)
 #: checks that were missing when the test was written and have since been added
 FIXED = ("alpha-campaign-window", "alpha-window-narrowed", "n-too-small-mono",
-         "phi-negative-dataset")
+         "n-too-small-bidisperse", "phi-negative-dataset")
 CASES.update({k: MISSING.pop(k)[:2] for k in FIXED})
 ALL = {**CASES, **RANDOM, **{k: v[:2] for k, v in MISSING.items()}}
 

@@ -310,11 +310,19 @@ def _raise_small_boxes(jobs: list[Job], default_n: int) -> list[Job]:
     need: dict[str, int] = {}
     for j in jobs:
         info = parse_case(j.case)
-        if info["family"] != "bidisperse" or info["n_suffix"] is not None:
+        if info["family"] != "bidisperse" or j.case in need:
             continue
         phi_max = max(k.phi for k in jobs if k.case == j.case)
-        if j.case not in need:
-            need[j.case] = min_particles_bidisperse(info["delta"], info["zeta"], phi_max)
+        n_min = min_particles_bidisperse(info["delta"], info["zeta"], phi_max)
+        if info["n_suffix"] is not None:  # N named explicitly: refuse, do not change it
+            if j.n_particles < n_min:
+                raise UserError(
+                    f"case {j.case}: N={j.n_particles} particles give a box shorter than "
+                    f"{BOX_RADII:.2f} large radii at phi={phi_max:.2f}; use at least {n_min} "
+                    "particles (n_particles of its campaign group)")
+            need[j.case] = j.n_particles
+            continue
+        need[j.case] = n_min
     out = []
     for j in jobs:
         n = max(j.n_particles, need.get(j.case, 0))
