@@ -188,7 +188,7 @@ def _cli(*args):
 
 def test_sigkill_and_resume_real_engine(tmp_path):
     """Kill a real run with SIGKILL after a checkpoint, resume: bitwise-equal time series."""
-    common = ["--bidisperse", 1.4, 0.5, "--n", 30, "--phi", 0.5, "--strain", 0.8,
+    common = ["--bidisperse", 1.4, 0.5, "--n", 60, "--phi", 0.55, "--strain", 2.0,
               "--transient", 0.2, "--seed", 7, "--no-progress", "--checkpoint-every", 0.2]
     prog, args = _cli(*common)
     ref = tmp_path / "ref.nc"
@@ -201,7 +201,7 @@ def test_sigkill_and_resume_real_engine(tmp_path):
     t0 = time.monotonic()
     while not ckpt.exists() and proc.poll() is None and time.monotonic() - t0 < 120:
         time.sleep(0.02)
-    time.sleep(np.random.default_rng().uniform(0.0, 0.5))
+    time.sleep(np.random.default_rng().uniform(0.0, 0.3))
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     if out.exists():
