@@ -76,18 +76,11 @@ def _pair_product(C, p, y, j, b1, b2, acc):
 
 
 @njit(cache=True)
-def matvec(D, C, pi, pj, active, n_active, y, out):
-    """out = R y (serial: diagonal blocks, then each active pair once, both directions)."""
-    N = D.shape[0]
-    for i in range(N):
-        for r in range(6):
-            s = 0.0
-            for c in range(6):
-                s += D[i, r, c] * y[i, c]
-            out[i, r] = s
+def _scatter_pairs(C, pi, pj, active, lo, hi, y, out):
+    """out += the off-diagonal products of active pairs lo..hi-1, both directions."""
     acc_i = np.zeros(6)
     acc_j = np.zeros(6)
-    for q in range(n_active):
+    for q in range(lo, hi):
         p = active[q]
         i = pi[p]
         j = pj[p]
@@ -101,6 +94,19 @@ def matvec(D, C, pi, pj, active, n_active, y, out):
             out[j, r] += acc_j[r]
 
 
+@njit(cache=True)
+def matvec(D, C, pi, pj, active, n_active, y, out):
+    """out = R y (serial: diagonal blocks, then each active pair once, both directions)."""
+    N = D.shape[0]
+    for i in range(N):
+        for r in range(6):
+            s = 0.0
+            for c in range(6):
+                s += D[i, r, c] * y[i, c]
+            out[i, r] = s
+    _scatter_pairs(C, pi, pj, active, 0, n_active, y, out)
+
+
 @njit(cache=True, parallel=True)
 def matvec_parallel(D, C, pi, pj, active, n_active, y, out, buf):
     """out = R y over numba threads: the active pairs are split into one chunk per slice of
@@ -110,22 +116,9 @@ def matvec_parallel(D, C, pi, pj, active, n_active, y, out, buf):
     T = buf.shape[0]
     chunk = (n_active + T - 1) // T
     for t in prange(T):
-        acc_i = np.zeros(6)
-        acc_j = np.zeros(6)
         part = buf[t]
         part[:, :] = 0.0
-        for q in range(t * chunk, min((t + 1) * chunk, n_active)):
-            p = active[q]
-            i = pi[p]
-            j = pj[p]
-            for r in range(6):
-                acc_i[r] = 0.0
-                acc_j[r] = 0.0
-            _pair_product(C, p, y, j, C[p, 3], C[p, 2], acc_i)
-            _pair_product(C, p, y, i, -C[p, 2], -C[p, 3], acc_j)
-            for r in range(6):
-                part[i, r] += acc_i[r]
-                part[j, r] += acc_j[r]
+        _scatter_pairs(C, pi, pj, active, t * chunk, min((t + 1) * chunk, n_active), y, part)
     for i in prange(D.shape[0]):
         for r in range(6):
             s = 0.0
