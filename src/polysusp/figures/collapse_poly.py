@@ -72,7 +72,5 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
 
 def make(rheology: str, fits: str, out_pdf: str, out_png: str, **options) -> dict:
     """Read the datasets, prepare and plot; returns the prepared data."""
-    with xr.open_dataset(rheology) as ds, xr.open_dataset(fits) as fd:
-        prepared = prepare(ds.load(), fd.load(), **options)
-    plot(prepared, out_pdf, out_png)
-    return prepared
+    return style.make_from_dataset((rheology, fits), prepare, plot, out_pdf, out_png,
+                                   **options)

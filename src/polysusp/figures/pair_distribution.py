@@ -103,7 +103,4 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
 
 def make(pair_distribution: str, out_pdf: str, out_png: str, **options) -> dict:
     """Read ``pair_distribution.nc``, prepare and plot; returns the prepared data."""
-    with xr.open_dataset(pair_distribution) as ds:
-        prepared = prepare(ds.load(), **options)
-    plot(prepared, out_pdf, out_png)
-    return prepared
+    return style.make_from_dataset(pair_distribution, prepare, plot, out_pdf, out_png, **options)

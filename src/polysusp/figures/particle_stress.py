@@ -128,7 +128,4 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
 
 def make(particle_stress: str, out_pdf: str, out_png: str, **options) -> dict:
     """Read ``particle_stress.nc``, prepare and plot; returns the prepared data."""
-    with xr.open_dataset(particle_stress) as ds:
-        prepared = prepare(ds.load(), **options)
-    plot(prepared, out_pdf, out_png)
-    return prepared
+    return style.make_from_dataset(particle_stress, prepare, plot, out_pdf, out_png, **options)

@@ -210,12 +210,16 @@ def figure_note(fig, notes) -> None:
                  color="#A00000", wrap=True)
 
 
-def make_from_dataset(path, prepare, plot, out_pdf, out_png, **options) -> dict:
-    """Open the dataset at ``path``, ``prepare(ds, **options)``, ``plot`` it; return the
-    prepared data (the common body of the figures' ``make`` functions)."""
+def make_from_dataset(paths, prepare, plot, out_pdf, out_png, **options) -> dict:
+    """Open the dataset(s) at ``paths`` (one path or a sequence), ``prepare(*datasets,
+    **options)``, ``plot`` it; return the prepared data (the body of every figure's ``make``)."""
+    from contextlib import ExitStack
+
     import xarray as xr
 
-    with xr.open_dataset(path) as ds:
-        prepared = prepare(ds.load(), **options)
+    paths = [paths] if isinstance(paths, (str, bytes)) or hasattr(paths, "__fspath__") else paths
+    with ExitStack() as stack:
+        datasets = [stack.enter_context(xr.open_dataset(p)).load() for p in paths]
+        prepared = prepare(*datasets, **options)
     plot(prepared, out_pdf, out_png)
     return prepared
