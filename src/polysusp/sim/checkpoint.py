@@ -98,16 +98,17 @@ def decode(data: bytes) -> dict:
     return _unflatten(flat)
 
 
-def write_checkpoint(path, payload: dict) -> Path:
-    """Atomically write ``payload`` to ``path`` (temp file + fsync + os.replace)."""
+def atomic_write(path, write) -> Path:
+    """Create ``path`` atomically: ``write(tmp)`` fills a temporary file in the same folder,
+    which is fsynced and renamed over ``path`` (the rename made durable too); on any error
+    the temporary file is removed and ``path`` is untouched."""
     path = Path(path)
-    data = encode(payload)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
+        write(tmp)
+        with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
@@ -123,6 +124,12 @@ def write_checkpoint(path, payload: dict) -> Path:
     except OSError:
         pass
     return path
+
+
+def write_checkpoint(path, payload: dict) -> Path:
+    """Atomically write ``payload`` to ``path`` (temp file + fsync + os.replace)."""
+    data = encode(payload)
+    return atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
 
 
 def read_checkpoint(path) -> dict | None:

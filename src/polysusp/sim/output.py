@@ -11,9 +11,7 @@ bytes.
 
 from __future__ import annotations
 
-import os
 import subprocess
-import tempfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -21,6 +19,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
+from .checkpoint import atomic_write
 
 #: time-series variables: name -> (units, long_name)
 SERIES = {
@@ -135,19 +134,7 @@ def build_run_dataset(*, strain, series: dict, radius, stress_hyd, stress_con, n
 
 def write_run_file(ds: xr.Dataset, path) -> Path:
     """Write ``ds`` to ``path`` through a temporary file and an atomic rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
     encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
                 if ds[name].dtype.kind in "fiu"}
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=encoding)
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4",
+                                                       encoding=encoding))
