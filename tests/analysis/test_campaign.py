@@ -114,7 +114,7 @@ def test_campaign_rules_functions():
         rules.job(W(case="mono", phi="0.45", seed="1"))
     assert len(rules.dataset_files("rheology")()) == len(rules.run_files)
     only_mono = cp.CampaignRules({"campaign": {"groups": [{"mono": True, "phi": [0.5]}]}})
-    with pytest.raises(ValueError, match="no runs for pair_distribution"):
+    with pytest.raises(UserError, match="no runs for pair_distribution"):
         only_mono.dataset_files("pair_distribution")(None)
 
 

@@ -110,7 +110,7 @@ def _random_broken_configs(n: int, seed: int = 7) -> dict:
 RANDOM = _random_broken_configs(2)
 #: checks that were missing when the test was written and have since been added
 FIXED = ("alpha-campaign-window", "alpha-window-narrowed", "n-too-small-mono",
-         "n-too-small-bidisperse", "phi-negative-dataset")
+         "n-too-small-bidisperse", "phi-negative-dataset", "dataset-without-runs")
 CASES.update({k: MISSING.pop(k)[:2] for k in FIXED})
 ALL = {**CASES, **RANDOM, **{k: v[:2] for k, v in MISSING.items()}}
 
@@ -151,9 +151,11 @@ def test_bad_config_one_line_error(results, name):
     _check(results, name)
 
 
-@pytest.mark.parametrize(
-    "name",
-    [pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=v[2])) for k, v in MISSING.items()],
-)
-def test_bad_config_check_missing(results, name):
-    _check(results, name)
+if MISSING:  # every known missing check has been added (FIXED); new ones go into MISSING
+    @pytest.mark.parametrize(
+        "name",
+        [pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=v[2]))
+         for k, v in MISSING.items()],
+    )
+    def test_bad_config_check_missing(results, name):
+        _check(results, name)

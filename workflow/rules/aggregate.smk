@@ -14,7 +14,7 @@ AGG_PARAMS = {
 rule aggregate_rheology:
     """Time averages with batch-means errors of every run: results/datasets/rheology.nc."""
     input:
-        runs=CAMPAIGN.dataset_files("rheology"),
+        runs=config_guarded(CAMPAIGN.dataset_files("rheology")),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/rheology.nc", non_empty=True),
@@ -35,7 +35,7 @@ rule aggregate_rheology:
 rule aggregate_particle_stress:
     """Per-particle stresslets vs radius (polydisperse + equivalent): particle_stress.nc."""
     input:
-        runs=CAMPAIGN.dataset_files("particle_stress"),
+        runs=config_guarded(CAMPAIGN.dataset_files("particle_stress")),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/particle_stress.nc", non_empty=True),
@@ -54,7 +54,7 @@ rule aggregate_particle_stress:
 rule aggregate_pair_distribution:
     """g_ij(x, y) of the bidisperse cases of one delta and phi: pair_distribution.nc."""
     input:
-        runs=CAMPAIGN.dataset_files("pair_distribution"),
+        runs=config_guarded(CAMPAIGN.dataset_files("pair_distribution")),
         src=package_sources("analysis"),
     output:
         ensure("results/datasets/pair_distribution.nc", non_empty=True),

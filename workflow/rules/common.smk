@@ -60,6 +60,24 @@ validate_config(config)
 ALL_TARGETS = []
 
 
+def config_guarded(input_function):
+    """Wrap an input function so that a UserError it raises (a config that cannot make the
+    requested output, found only when that output is asked for) ends the run with one
+    'polysusp: config error' line and exit status 2, instead of Snakemake's
+    InputFunctionException traceback. SystemExit is not an Exception, so Snakemake lets it
+    through."""
+    from polysusp.errors import UserError
+
+    def guarded(wildcards=None):
+        try:
+            return input_function(wildcards)
+        except UserError as exc:
+            print(f"polysusp: config error: {exc}", file=sys.stderr)
+            sys.exit(2)
+
+    return guarded
+
+
 def package_sources(*subpackages):
     """Absolute paths of the .py files of polysusp subpackages (or modules) named."""
     src = REPO / "src" / "polysusp"

@@ -475,13 +475,13 @@ class CampaignRules:
         return {k: v * int(attempt) for k, v in res.items()}
 
     def dataset_files(self, dataset: str):
-        """Input function: run files of one dataset; ValueError (only if needed) if none."""
+        """Input function: run files of one dataset; UserError (only when asked) if none."""
 
         def runs(wildcards=None):
             files = [j.path for j in dataset_runs(self.jobs, dataset, self.config)]
             if not files:
                 where = "groups" if dataset == "rheology" else dataset
-                raise ValueError(f"the campaign has no runs for {dataset}.nc; add its cases "
+                raise UserError(f"the campaign has no runs for {dataset}.nc; add its cases "
                                  f"(campaign.{where})")
             return files
 
