@@ -244,6 +244,39 @@ def test_resume_after_crash_is_bit_identical(tmp_path):
     assert not ckpt.exists()
 
 
+class NoStepEngine(FakeEngine):
+    """Raises Crash on any step: a resume that should not need one."""
+
+    def step(self, max_dt):
+        raise Crash
+
+
+def test_kept_final_checkpoint_rewrites_lost_run_file_without_a_step(tmp_path):
+    """The workflow's case: the run finished, the scheduler deleted its run file anyway."""
+    ref = run(fake_spec(), tmp_path / "ref.nc").read_bytes()
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    run(fake_spec(), out, keep_checkpoint=True)
+    assert out.read_bytes() == ref and ckpt.exists()
+    assert read_checkpoint(ckpt)["acc"]["k_next"] == fake_spec().n_intervals + 1
+    out.unlink()
+    run(fake_spec(), out, resume=True, keep_checkpoint=True, engine_cls=NoStepEngine)
+    assert out.read_bytes() == ref and ckpt.exists()
+    run(fake_spec(), out, resume=True, engine_cls=NoStepEngine)  # without the flag: removed
+    assert out.read_bytes() == ref and not ckpt.exists()
+
+
+def test_remove_finished_checkpoints_keeps_unfinished_ones(tmp_path):
+    from polysusp.sim.checkpoint import remove_finished_checkpoints
+
+    done = tmp_path / "case~a" / "phi~0.50"
+    done.mkdir(parents=True)
+    for name in ("seed~1.nc", "seed~1.nc.ckpt", "seed~2.nc.ckpt"):
+        (done / name).write_bytes(b"x")
+    assert remove_finished_checkpoints(tmp_path) == 1
+    assert sorted(p.name for p in done.iterdir()) == ["seed~1.nc", "seed~2.nc.ckpt"]
+    assert remove_finished_checkpoints(tmp_path / "missing") == 0
+
+
 def test_kn_tuning_during_transient_and_exact_resume(tmp_path):
     spec = fake_spec(strain=0.6, transient=0.5, tune_kn=True)
     ref = run(spec, tmp_path / "ref.nc")

@@ -58,6 +58,8 @@ def test_sigkill_then_rerun_incomplete_gives_identical_run_file(tmp_path):
     run_snakemake(kill_dir, CONFIG, [RUN], cores=1, extra_args=["--rerun-incomplete"])
     log = (kill_dir / "results/logs/simulate/case~mono/phi~0.50/seed~1.log").read_text()
     assert "resum" in log.lower(), log[-2000:]
+    # the final checkpoint kept by --keep-checkpoint is removed when Snakemake succeeds
+    assert not ckpt.exists() and not (ref_dir / (RUN + ".ckpt")).exists()
     with xr.open_dataset(ref_dir / RUN) as a, xr.open_dataset(kill_dir / RUN) as b:
         for name in SERIES:
             np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)

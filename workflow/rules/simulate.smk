@@ -45,10 +45,32 @@ rule simulate:
         " --seed {wildcards.seed} --strain {params.run[strain]}"
         " --transient {params.run[transient]} --sample-interval {params.run[sample_interval]}"
         " --snapshots {params.run[snapshots]} --threads {threads} {params.run[model_args]}"
-        " --checkpoint-every {params.run[checkpoint_every]} --resume -o {output} >> {log} 2>&1"
+        " --checkpoint-every {params.run[checkpoint_every]} --resume --keep-checkpoint"
+        " -o {output} >> {log} 2>&1"
 
 
 rule runs:
     """Every run file of the campaign."""
     input:
         RUN_FILES,
+
+
+# `polysusp simulate --keep-checkpoint` leaves a final checkpoint beside each run file: if a
+# scheduler reports a finished job as failed (SLURM: a run that ends between its time limit
+# and the kill is TIMEOUT) and Snakemake deletes the run file, the retry rewrites it from that
+# checkpoint at once instead of starting again. When Snakemake ends (not in dry runs), the
+# checkpoints of runs whose run file exists are removed.
+def _remove_finished_checkpoints():
+    from polysusp.sim.checkpoint import remove_finished_checkpoints
+
+    removed = remove_finished_checkpoints("results/runs")
+    if removed:
+        print(f"polysusp: removed {removed} checkpoint(s) of finished runs", file=_sys.stderr)
+
+
+onsuccess:
+    _remove_finished_checkpoints()
+
+
+onerror:
+    _remove_finished_checkpoints()

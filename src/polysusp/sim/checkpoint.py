@@ -146,3 +146,18 @@ def read_checkpoint(path) -> dict | None:
             stacklevel=2,
         )
         return None
+
+
+def remove_finished_checkpoints(root) -> int:
+    """Delete every ``<run>.nc.ckpt`` under ``root`` whose run file ``<run>.nc`` exists.
+
+    Run files are written atomically after the run's last step, so an existing one is finished
+    and its checkpoint (kept by ``run_simulation(keep_checkpoint=True)``) is no longer needed.
+    Checkpoints of unfinished runs are left alone. Returns the number removed.
+    """
+    removed = 0
+    for ckpt in Path(root).rglob("*.nc.ckpt"):
+        if ckpt.with_name(ckpt.name[: -len(".ckpt")]).is_file():
+            ckpt.unlink(missing_ok=True)
+            removed += 1
+    return removed

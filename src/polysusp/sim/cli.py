@@ -89,6 +89,9 @@ def register(subparsers) -> None:
                      help="wall seconds between checkpoints (300)")
     out.add_argument("--resume", action="store_true",
                      help="continue from the checkpoint if a valid one exists")
+    out.add_argument("--keep-checkpoint", action="store_true",
+                     help="keep a final checkpoint after success (a resume then rewrites a "
+                          "lost run file without stepping)")
     p.set_defaults(func=main)
 
 
@@ -210,6 +213,7 @@ def main(args: argparse.Namespace) -> int:
     if out.suffix != ".nc":
         raise UserError(f"-o/--output must end in .nc (got {out}).")
     path = run_simulation(spec, out, checkpoint_path=args.checkpoint, resume=args.resume,
+                          keep_checkpoint=args.keep_checkpoint,
                           progress=not args.no_progress)
     print(f"simulate: wrote {path}", file=sys.stderr)
     return 0

@@ -22,7 +22,8 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
   engine's ``from_state`` restores its state exactly.
 * A :class:`~polysusp.errors.SimulationError` (NaN, runaway overlap, solver failure) ends the
   run: no run file is written and the last checkpoint is kept. After a successful run the
-  checkpoint is removed.
+  checkpoint is removed, unless ``keep_checkpoint`` (the workflow's choice): then a final one
+  is kept, from which a resume rewrites the run file at once.
 
 Units: lengths in a_ref, time = strain, stresses in eta0 gammadot (docs/design.md).
 """
@@ -358,10 +359,14 @@ def _thread_kwargs(factory) -> dict:
 
 
 def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool = False,
-                   progress: bool = True, *, engine_cls=None, stream=None) -> Path:
+                   progress: bool = True, *, keep_checkpoint: bool = False, engine_cls=None,
+                   stream=None) -> Path:
     """Run ``spec`` and write the run file ``out_path``; see the module docstring.
 
-    checkpoint_path: default ``<out_path>.ckpt``. engine_cls: the engine class (default
+    checkpoint_path: default ``<out_path>.ckpt``. keep_checkpoint: write a final checkpoint
+    before the run file and keep it, so that a resume after the run file was lost (a scheduler
+    that reports a finished job as failed and deletes its output) rewrites it without a step;
+    :func:`.checkpoint.remove_finished_checkpoints` cleans up. engine_cls: the engine class (default
     :class:`polysusp.sim.engine.Engine`; tests pass a stand-in). stream: progress output
     (default stderr).
     """
@@ -444,8 +449,10 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
     ds = _dataset(spec, engine, acc)
+    if keep_checkpoint:
+        write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
     write_run_file(ds, out_path)
-    if ckpt.exists():
+    if ckpt.exists() and not keep_checkpoint:
         ckpt.unlink()
     return out_path
 

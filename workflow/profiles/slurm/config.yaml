@@ -34,9 +34,10 @@ show-failed-logs: true
 printshellcmds: true
 # SIGTERM to each simulate job 5 min (SLURM's timer: up to 6 min) before its time limit:
 # polysusp simulate writes its checkpoint and exits, and the retry (asking for twice the
-# runtime) resumes from it. Without this, a run that ends in the seconds between the limit and
-# SLURM's kill is reported TIMEOUT, its finished run file deleted and it starts again from
-# strain 0 (measured; README). Jobs asking for less than ~6 min (the smoke tier) must drop it:
+# runtime) resumes from it. A run that ends in the seconds between the limit and SLURM's kill
+# is reported TIMEOUT and its finished run file deleted; the retry rewrites it from the final
+# checkpoint that --keep-checkpoint leaves (README). Jobs asking for less than ~6 min (the
+# smoke tier) must drop the signal:
 #   --set-resources "simulate:slurm_extra=''"
 # A --set-resources on the command line replaces this whole key: repeat the entry there.
 set-resources:
