@@ -28,6 +28,23 @@ def test_pair_distribution_panels_are_dataset_slices(pair_distribution):
     np.testing.assert_array_equal(p["x"], pair_distribution["x"].values)
 
 
+def test_pair_distribution_notes_panels_with_too_few_pairs(pair_distribution):
+    """A map emptied beyond contact (a run with a handful of large spheres) gets a note; the
+    synthetic maps (g ~ 1 beyond contact) do not."""
+    from polysusp.figures import pair_distribution as mod
+
+    assert not any("too few pairs" in n for n in mod.prepare(pair_distribution)["notes"])
+    sparse = pair_distribution.copy(deep=True)
+    r = np.hypot(sparse["x"], sparse["y"])
+    ll = sparse["g"].sel(case="bi_d2_z0.15", pair="ll")
+    sparse["g"].loc[dict(case="bi_d2_z0.15", pair="ll")] = ll.where(r < 4.2, 0.0)
+    notes = mod.prepare(sparse)["notes"]
+    assert any("too few pairs" in n and "g_ll at zeta = 0.15" in n for n in notes), notes
+    x = np.linspace(-5, 5, 11)
+    assert mod.empty_fraction(np.ones((11, 11)), x, x, 2.0) == 0.0
+    assert mod.contact_distance("ls", 3.0) == 4.0 and mod.contact_distance("ll", 2.0) == 4.0
+
+
 def test_particle_stress_binning_and_equivalent(particle_stress):
     p = particle_stress_module().prepare(particle_stress)
     rows = p["panels"]["normal"]

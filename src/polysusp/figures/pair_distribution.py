@@ -46,6 +46,13 @@ def prepare(pairdist: xr.Dataset, zetas=(0.15, 0.35, 0.5, 0.65, 0.85), delta: fl
     lost = [f"{z:g}" for z, c in zip(zetas, found) if c is None]
     if lost:
         notes.append(f"no pair distribution for delta = {delta:g} at zeta = " + ", ".join(lost))
+    x = np.asarray(pairdist["x"].values, dtype=float)
+    y = np.asarray(pairdist["y"].values, dtype=float)
+    sparse = [f"g_{p} at zeta = {z:g}" for p in PAIRS for z, a in zip(zetas, g[p])
+              if a is not None and empty_fraction(a, x, y, contact_distance(p, delta)) > 0.5]
+    if sparse:
+        notes.append("too few pairs to resolve (most cells beyond contact are empty): "
+                     + ", ".join(sparse))
     if vmax is None:
         pooled = [a[np.isfinite(a)] for p in PAIRS for a in g[p] if a is not None]
         pooled = np.concatenate(pooled) if pooled else np.array([])
@@ -56,12 +63,24 @@ def prepare(pairdist: xr.Dataset, zetas=(0.15, 0.35, 0.5, 0.65, 0.85), delta: fl
         phis = np.unique(np.asarray(pairdist["phi_case"].values, dtype=float))
         phi = float(phis[0]) if phis.size == 1 else None
     return {
-        "x": np.asarray(pairdist["x"].values, dtype=float),
-        "y": np.asarray(pairdist["y"].values, dtype=float),
+        "x": x, "y": y,
         "zetas": [float(z) for z in zetas], "cases": found, "g": g,
         "vmin": 0.0, "vmax": float(vmax), "delta": float(delta),
         "phi": None if phi is None else float(phi), "notes": notes,
     }
+
+
+def contact_distance(pair: str, delta: float) -> float:
+    """Centre distance at contact in small-particle radii: 2, 1 + delta, 2 delta."""
+    return {"ss": 2.0, "ls": 1.0 + delta, "ll": 2.0 * delta}[pair]
+
+
+def empty_fraction(g: np.ndarray, x: np.ndarray, y: np.ndarray, contact: float) -> float:
+    """Share of the finite cells beyond 1.05 contact distances where g = 0 (no pair seen):
+    about 0 for a well-sampled map (g ~ 1 there), near 1 when a run has too few pairs."""
+    r = np.hypot(x[:, None], y[None, :])
+    cells = np.isfinite(g) & (r > 1.05 * contact)
+    return float(np.mean(g[cells] == 0)) if cells.any() else 1.0
 
 
 def plot(prepared: dict, out_pdf, out_png) -> None:
