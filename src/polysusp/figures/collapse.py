@@ -114,7 +114,9 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
     draw_collapse(b, prepared["series"], styles)
     for ax, lab in ((a, "a)"), (b, "b)")):
         style.panel_label(ax, lab, x=0.05, y=0.93)
-        ax.legend(loc="lower right", fontsize=7)
+    a.legend(loc="lower right", fontsize=7)
+    # the collapsed points rise from lower left to upper right: the upper left is free
+    b.legend(loc="upper left", bbox_to_anchor=(0.02, 0.88), fontsize=7)
     style.figure_note(fig, prepared["notes"])
     style.save_figure(fig, out_pdf, out_png)
 

@@ -1,0 +1,49 @@
+"""Shear-induced layering in run files: the layer structure factor along gradient and vorticity.
+
+    python validation/layering.py results/runs/case~mono/phi~0.60/seed~1.nc [more run files]
+
+For each stored configuration, S(k) = |sum_i exp(i k y_i)|^2 / N over the box's allowed wave
+numbers k = 2 pi n / L_y with wavelength 1.3-2.3 <a> (one layer per particle diameter or a
+little less), and the same along z. A disordered suspension gives S ~ 1 (ideal-gas value); a
+suspension stacked in layers normal to the gradient gives S_y of order N_layer-particles, i.e.
+10-20 at N = 200. Found with it (default tier, N = 200, phi = 0.6): the monodisperse
+suspension (S_y = 20 at strain 2, 11 at 4, spacing 1.86) and the log-normal alpha = 0.05 one
+(6-9) form layers and their eta_r drops to ~250 after strain 2, while normal alpha = 0.05-0.2
+stays disordered (S_y <= 3.6) at eta_r ~ 450-1000. See the issue-5 closing note.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import xarray as xr
+
+
+def layer_structure_factor(x: np.ndarray, length: float, lam=(1.3, 2.3)) -> tuple[float, float]:
+    """(max S(k), its wavelength) over k = 2 pi n / length with wavelength in ``lam``."""
+    n = np.arange(1, int(length / lam[0]) + 2)
+    wavelength = length / n
+    n = n[(wavelength > lam[0]) & (wavelength < lam[1])]
+    k = 2 * np.pi * n / length
+    s = np.abs(np.exp(1j * np.outer(k, x)).sum(axis=1)) ** 2 / len(x)
+    return float(s.max()), float(length / n[s.argmax()])
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", help="run files (results/runs/...nc)")
+    args = parser.parse_args(argv)
+    for path in args.runs:
+        with xr.open_dataset(path) as ds:
+            box = (ds.attrs["box_ly"], ds.attrs["box_lz"])
+            for k, strain in enumerate(ds["snapshot_strain"].values):
+                pos = ds["snapshot_x"].values[k]
+                (sy, ly), (sz, lz) = (layer_structure_factor(pos[:, 1], box[0]),
+                                      layer_structure_factor(pos[:, 2], box[1]))
+                print(f"{path}  strain {strain:5.2f}  S_y {sy:6.1f} (wavelength {ly:.2f})"
+                      f"  S_z {sz:6.1f} (wavelength {lz:.2f})")
+
+
+if __name__ == "__main__":
+    main()
