@@ -61,3 +61,13 @@ def test_parameters_from_jobs():
     tex = snippets.parameters_tex(s)
     assert r"\newcommand{\NParticles}{200}" in tex and r"\newcommand{\Seeds}{1 and 2}" in tex
     assert r"\newcommand{\Mu}{0.3}" in tex and r"\newcommand{\PhiValues}{0.55 and 0.6}" in tex
+
+
+def test_error_method_states_the_block_length_and_count():
+    from polysusp.analysis.timeavg import ERROR_METHOD
+
+    text = snippets.error_method_text({"error_method": ERROR_METHOD, "block_strain": 0.5,
+                                       "min_blocks": 4})
+    assert "about 0.5 strain (>= 4 blocks)" in text
+    assert "block_strain" not in text and "min_blocks" not in text
+    assert snippets.error_method_text({}) == "not recorded"

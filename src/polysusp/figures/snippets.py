@@ -196,13 +196,24 @@ def scorecard_tex(claims: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def error_method_text(attrs) -> str:
+    """The dataset's ``error_method`` with its ``block_strain`` and ``min_blocks`` attributes
+    put in place of their names (the text names them, the attributes hold the values)."""
+    text = str(attrs.get("error_method", "not recorded"))
+    if "block_strain" in attrs:
+        text = text.replace("~block_strain strain", f"about {float(attrs['block_strain']):g} strain")
+    if "min_blocks" in attrs:
+        text = text.replace("min_blocks blocks", f"{int(attrs['min_blocks'])} blocks")
+    return text
+
+
 def highlights_tex(rheology: xr.Dataset, fits: xr.Dataset) -> str:
     """Macros of a few headline numbers: ``\\PhiMMono`` (+ ``Err``), ``\\PhiMax`` (largest
     simulated phi) and ``\\EtaMonoMax`` (monodisperse eta_r there), ``--`` where missing;
     ``\\ErrorMethod``, the dataset's statement of how error bars are computed."""
     macros = {"PhiMMono": "--", "PhiMMonoErr": "--", "PhiMax": "--", "EtaMonoMax": "--",
               "EtaMonoMaxErr": "--", "DatasetTier": tex_escape(rheology.attrs.get("tier", "?")),
-              "ErrorMethod": tex_escape(rheology.attrs.get("error_method", "not recorded"))}
+              "ErrorMethod": tex_escape(error_method_text(rheology.attrs))}
     if "mono" in fits["case"].values:
         macros["PhiMMono"] = f"{float(fits['phi_m'].sel(case='mono')):.3f}"
         if "phi_m_err" in fits:
