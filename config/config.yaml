@@ -65,11 +65,9 @@ paper:
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
 # Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed: 87
 # runs (bidisperse cases with few large spheres get up to N = 540 so that the box holds four
-# largest radii). Estimated, not measured end to end: a measured 12-run subset (mono, delta 2
-# and 4 at zeta 0.65, phi 0.45-0.58, N = 200, 2 strain) took 225 CPU-s, i.e. 0.034 CPU-s per
-# particle-strain + ~5 s start-up per run; scaled to this tier (74800 particle-strain, mostly
-# at phi 0.58-0.6) that is ~1.1 core-hours, ~35 min with `snakemake -j2` on an idle 2-core
-# machine. The scheduler cost model below is deliberately ~2x higher (`polysusp campaign
+# largest radii). Measured end to end on an idle 2-core machine: 1 h 17 min with
+# `snakemake -j2` (2.46 core-hours; the phi = 0.6 runs are 73 % of it; README "Tiers").
+# The scheduler cost model below is deliberately ~2x higher (`polysusp campaign
 # config/config.yaml` prints it). Stress correlation time measured at phi = 0.56: ~0.16 strain,
 # so 0.5-strain blocks are nearly independent.
 simulation:
