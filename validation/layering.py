@@ -4,12 +4,13 @@
 
 For each stored configuration, S(k) = |sum_i exp(i k y_i)|^2 / N over the box's allowed wave
 numbers k = 2 pi n / L_y with wavelength 1.3-2.3 <a> (one layer per particle diameter or a
-little less), and the same along z. A disordered suspension gives S ~ 1 (ideal-gas value); a
-suspension stacked in layers normal to the gradient gives S_y of order N_layer-particles, i.e.
-10-20 at N = 200. Found with it (default tier, N = 200, phi = 0.6): the monodisperse
-suspension (S_y = 20 at strain 2, 11 at 4, spacing 1.86) and the log-normal alpha = 0.05 one
-(6-9) form layers and their eta_r drops to ~250 after strain 2, while normal alpha = 0.05-0.2
-stays disordered (S_y <= 3.6) at eta_r ~ 450-1000. See the issue-5 closing note.
+little less), and the same along z. Randomly placed points give S ~ 1, but a dense liquid
+already has S ~ 3 near this wavelength (first peak of its structure factor), and the largest
+of a few exponentially distributed values is larger still: over the 87 default-tier runs the
+largest post-transient S_y has median 4.1 and reaches 13 in runs without other signs of
+order. Found with it (default tier, N = 200, phi = 0.6): the monodisperse run reaches S_y = 20
+at strain 2 (11 at 4; wavelength 1.86), the largest of all runs, while its eta_r (block means) drops
+from 400-1200 to about 200 after strain 2: shear-induced layering. See the issue-5 closing note.
 """
 
 from __future__ import annotations
