@@ -5,12 +5,13 @@
 For each stored configuration, S(k) = |sum_i exp(i k y_i)|^2 / N over the box's allowed wave
 numbers k = 2 pi n / L_y with wavelength 1.3-2.3 <a> (one layer per particle diameter or a
 little less), and the same along z. Randomly placed points give S ~ 1, but a dense liquid
-already has S ~ 3 near this wavelength (first peak of its structure factor), and the largest
-of a few exponentially distributed values is larger still: over the 87 default-tier runs the
-largest post-transient S_y has median 4.1 and reaches 13 in runs without other signs of
-order. Found with it (default tier, N = 200, phi = 0.6): the monodisperse run reaches S_y = 20
-at strain 2 (11 at 4; wavelength 1.86), the largest of all runs, while its eta_r (block means) drops
-from 400-1200 to about 200 after strain 2: shear-induced layering. See the issue-5 closing note.
+already has S ~ 3 near this wavelength (first peak of its structure factor), and the largest of
+a few exponentially distributed values is larger still: over the 87 default-tier runs the
+largest post-transient S_y has median 4.1 and reaches 13 in runs without other signs of order.
+Found with it (default tier, N = 200, phi = 0.6): the monodisperse run reaches S_y = 20 at
+strain 2 (11 at 4; wavelength 1.86), the largest of all runs, while its eta_r (block means)
+drops from 400-1200 to about 200 after strain 2: shear-induced layering. See the issue-5 closing
+note.
 """
 
 from __future__ import annotations
