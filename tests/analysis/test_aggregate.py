@@ -137,3 +137,23 @@ def test_correlation_time_is_reported(rheo):
     tau = rheo["eta_r_tau"].sel(case="mono", phi=0.6)
     assert 0.02 < float(tau) < 0.09
     assert np.isnan(rheo["eta_r_tau"].sel(case="mono", phi=0.54))
+
+
+def test_layer_order_is_post_transient_mean_and_largest_over_seeds(tmp_path):
+    files = []
+    for seed, after in ((1, 10.0), (2, 6.0)):
+        p = tmp_path / f"raw/case~mono/phi~0.60/seed~{seed}.nc"
+        write_synthetic_run(p, "mono", 0.6, seed, n_particles=10, strain=3.0)
+        ds = xr.open_dataset(p).load()
+        late = ds["strain"].values >= ds.attrs["transient"] - 1e-9
+        ds["layer_order"] = ("time", np.where(late, after, 50.0))  # transient value ignored
+        q = tmp_path / f"case~mono/phi~0.60/seed~{seed}.nc"
+        q.parent.mkdir(parents=True, exist_ok=True)
+        ds.to_netcdf(q)
+        files.append(str(q))
+    rheo = ag.build_rheology(files)
+    assert float(rheo["layer_order"].sel(case="mono", phi=0.6)) == pytest.approx(10.0)
+    assert rheo["layer_order"].attrs["units"] == "1"
+    # run files written before the series existed: NaN, no error
+    old = ag.build_rheology([str(tmp_path / "raw/case~mono/phi~0.60/seed~1.nc")])
+    assert np.isnan(float(old["layer_order"].sel(case="mono", phi=0.6)))

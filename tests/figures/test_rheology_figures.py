@@ -121,3 +121,32 @@ def test_bidisperse_rheology_skips_phi_with_one_zeta(rheology):
     p = bidisperse_rheology.prepare(one, delta=3)
     assert 0.5 not in p["panels"]["eta_r"] and 0.55 in p["panels"]["eta_r"]
     assert any("phi = 0.5 not drawn: fewer than 2 values of zeta" in n for n in p["notes"])
+
+
+def _with_layering(rheology, case="mono", phi=0.6, value=20.0):
+    """A copy whose layer_order is ~4 (disordered) everywhere except ``case`` at ``phi``."""
+    ds = rheology.copy(deep=True)
+    order = np.full((ds.sizes["case"], ds.sizes["phi"]), 4.0)
+    ds["layer_order"] = (("case", "phi"), order)
+    ds["layer_order"].loc[dict(case=case)] = np.where(np.isclose(ds["phi"], phi), value, 4.0)
+    return ds
+
+
+def test_layered_points_are_noted_on_every_figure_that_draws_them(rheology, fits):
+    from polysusp.figures import (bidisperse_rheology, collapse, collapse_poly, eta_zeta,
+                                  poly_rheology)
+
+    ds = _with_layering(rheology)
+    preps = {"eta_zeta": eta_zeta.prepare(ds), "bidisperse": bidisperse_rheology.prepare(ds),
+             "collapse": collapse.prepare(ds, fits),
+             "collapse_poly": collapse_poly.prepare(ds, fits), "poly": poly_rheology.prepare(ds)}
+    for name, prep in preps.items():
+        layered = [n for n in prep["notes"] if n.startswith("layered under shear")]
+        assert len(layered) == 1, (name, prep["notes"])
+        assert "mono at phi = 0.6 (S_y = 20)" in layered[0], (name, layered)
+    # disordered everywhere, or no layer_order at all (old run files): no note
+    for prep in (eta_zeta.prepare(_with_layering(rheology, value=4.0)), eta_zeta.prepare(rheology)):
+        assert not any(n.startswith("layered") for n in prep["notes"])
+    # a layered point at a phi the figure does not draw is not mentioned
+    other = eta_zeta.prepare(_with_layering(rheology, phi=0.55))
+    assert not any(n.startswith("layered") for n in other["notes"])

@@ -197,6 +197,12 @@ def test_time_series_layout_and_first_sample(tmp_path):
                     "run_strain", "sample_interval", "box_lx"):
             assert key in ds.attrs, key
         assert ds.attrs["transient"] == 0.1
+        # the layer order of the last sample is that of the final (stored) configuration
+        from polysusp.sim.structure import layer_structure_factor
+
+        assert np.isfinite(ds.layer_order.values).all()
+        assert ds.layer_order.values[-1] == layer_structure_factor(
+            ds.snapshot_x.values[-1][:, 1], ds.attrs["box_ly"])[0]
     assert not (tmp_path / "r.nc.ckpt").exists()  # removed after success
 
 

@@ -20,6 +20,7 @@ import xarray as xr
 from ..errors import UserError
 from . import pairdist
 from .campaign import parse_case
+from ..sim.structure import LAYERED
 from .timeavg import ERROR_METHOD, autocorrelation_strain, blocks, pooled_stats
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
@@ -128,7 +129,7 @@ def build_rheology(
     if not run_files:
         raise UserError("no run files given to aggregate")
     names = [o + p for o in OBSERVABLES for p in PARTS] + ["contact_number", "max_overlap"]
-    runs = [open_run(p, keep=(*names, "radius")) for p in run_files]
+    runs = [open_run(p, keep=(*names, "radius", "layer_order")) for p in run_files]
     keys = [run_key(p, ds) for p, ds in zip(run_files, runs)]
     case_list = sorted(set(cases or []) | {k[0] for k in keys})
     phi_list = sorted({round(float(p), 2) for p in (phis or [])} | {k[1] for k in keys})
@@ -142,6 +143,7 @@ def build_rheology(
     seed_vals = {n: np.full((nc, npf, ns), np.nan) for n in names}
     seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
     tau = np.full((nc, npf, ns), np.nan)
+    layer = np.full((nc, npf, ns), np.nan)
     coords: dict[str, dict] = {}
     for (case, phi, seed), ds in zip(keys, runs):
         t = float(ds.attrs.get("transient", 0.0)) if transient is None else float(transient)
@@ -157,6 +159,10 @@ def build_rheology(
             if n in seed_errs:
                 seed_errs[n][i, j, k] = st.err
         tau[i, j, k] = autocorrelation_strain(ds["eta_r"].values, strain, t)
+        if "layer_order" in ds:  # run files written before it was stored: NaN
+            after = strain >= t - 1e-9
+            if after.any():
+                layer[i, j, k] = float(np.mean(ds["layer_order"].values[after]))
         if case not in coords:
             coords[case] = case_coords(case, ds["radius"].values)
 
@@ -195,6 +201,13 @@ def build_rheology(
     data["eta_r_tau"] = _var(tau_mean, ("case", "phi"), "", "strain",
                              "integrated autocorrelation time of eta_r (mean over seeds); "
                              "blocks should be several times longer")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        layer_max = np.nanmax(layer, axis=2)
+    data["layer_order"] = _var(layer_max, ("case", "phi"), "", "1",
+                               "post-transient mean of the layer structure factor S_y "
+                               "(largest over seeds; polysusp.sim.structure): ~4 disordered, "
+                               f"> {LAYERED:g} layered; NaN for run files without it")
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
     cc = {}
     fill = {"family": "", "delta": np.nan, "zeta": np.nan, "zeta_realised": np.nan,

@@ -53,6 +53,11 @@ def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 
     if sparse:
         notes.append(f"phi = {', '.join(f'{p:g}' for p in sparse)} not drawn: fewer than "
                      f"{min_zetas} values of zeta")
+    layered = select.layered_note(
+        rheology, sorted({str(c) for cv in panels["eta_r"].values() for c in cv["case"]}),
+        list(panels["eta_r"]))
+    if layered:
+        notes.append(layered)
     return {"delta": float(delta), "panels": panels, "notes": notes}
 
 

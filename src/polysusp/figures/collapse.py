@@ -73,6 +73,9 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             notes.append(f"{case}: no Maron-Pierce fit")
         s["label"] = "monodisperse" if case == "mono" else rf"$\delta = {d:g}$"
         out.append(s)
+    layered = select.layered_note(rheology, [s["case"] for s in out])
+    if layered:
+        notes.append(layered)
     return {"zeta": float(zeta), "series": out, "notes": notes}
 
 

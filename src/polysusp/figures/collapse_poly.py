@@ -23,7 +23,7 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
     base = collapse.prepare(rheology, fits, deltas=deltas, zeta=zeta)
     for s in base["series"]:
         s["group"] = "bidisperse"
-    notes = list(base["notes"])
+    notes = [n for n in base["notes"] if not n.startswith("layered under shear")]
     t = select.case_table(rheology)
     out = list(base["series"])
     for fam in families:
@@ -46,6 +46,9 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             notes.append("no Maron-Pierce fit (not shown): " + ", ".join(unfitted))
         elif not idx:
             notes.append(f"no {fam} suspensions in this tier")
+    layered = select.layered_note(rheology, [s["case"] for s in out])
+    if layered:
+        notes.append(layered)
     return {"zeta": float(zeta), "series": out, "notes": notes}
 
 

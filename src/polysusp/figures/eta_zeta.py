@@ -55,6 +55,10 @@ def prepare(rheology: xr.Dataset, deltas=(2, 3, 4), phi: float = 0.6) -> dict:
             notes.append(f"no bidisperse runs with delta = {d:g}")
             continue
         curves[float(d)] = c
+    drawn = sorted({str(case) for c in curves.values() for case in c["case"]})
+    layered = select.layered_note(rheology, drawn, [use_phi] if use_phi is not None else [])
+    if layered:
+        notes.append(layered)
     return {"phi": use_phi, "curves": curves, "notes": notes}
 
 

@@ -67,6 +67,11 @@ def prepare(rheology: xr.Dataset, phis=None, phi_min: float = 0.5, with_mono: bo
         elif not any(np.any(v["eqbi"]["case"] != "mono")
                      for v in panels[("eta_r", fam)].values()):
             notes.append(f"no equivalent bidisperse runs of the {fam} cases")
+    drawn = sorted({str(c) for fam in FAMILIES for v in panels[("eta_r", fam)].values()
+                    for cv in v.values() for c in cv["case"]})
+    layered = select.layered_note(rheology, drawn, [float(p) for p in phis])
+    if layered:
+        notes.append(layered)
     return {"phis": [float(p) for p in phis], "panels": panels, "notes": notes}
 
 

@@ -116,3 +116,28 @@ def values(ds: xr.Dataset, case: str, quantity: str, phi=None) -> tuple:
     e = np.asarray(ds[f"{quantity}_err"].sel(**sel).values, dtype=float)
     m = simulated(ds, case, phi)
     return np.where(m, v, np.nan), np.where(m, e, np.nan)
+
+
+def layered_note(ds: xr.Dataset, cases, phis=None) -> str | None:
+    """A figure note naming the simulated (case, phi) among ``cases`` (and ``phis``, default
+    all) whose time-averaged layer order exceeds :data:`polysusp.sim.structure.LAYERED`
+    (shear-induced layering lowers eta_r), or None. Datasets without ``layer_order``: None."""
+    from ..sim.structure import LAYERED
+
+    if "layer_order" not in ds:
+        return None
+    names = set(np.asarray(ds["case"].values).astype(str))
+    found = []
+    for case in cases:
+        if case not in names:
+            continue
+        order = np.asarray(ds["layer_order"].sel(case=case).values, dtype=float)
+        mask = np.asarray(ds["mask"].sel(case=case).values, dtype=bool)
+        for phi, s, m in zip(np.asarray(ds["phi"].values, dtype=float), order, mask):
+            if m and np.isfinite(s) and s > LAYERED and (
+                    phis is None or np.any(np.isclose(phi, list(phis), atol=1e-6))):
+                found.append(f"{case} at phi = {phi:g} (S_y = {s:.0f})")
+    if not found:
+        return None
+    return (f"layered under shear (layer order S_y > {LAYERED:g}, ~4 when disordered), "
+            "eta_r lowered: " + ", ".join(found))

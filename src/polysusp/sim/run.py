@@ -47,11 +47,12 @@ import numpy as np
 from ..errors import SimulationError, UserError
 from .checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
 from .output import SERIES, build_run_dataset, tensor_components, write_run_file
+from .structure import layer_structure_factor
 from .pairhist import PairHistogram
 from .progress import Progress
 
 SIX_PI = 6.0 * math.pi
-SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn")]
+SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn", "layer_order")]
 
 
 @dataclass(frozen=True, eq=False)
@@ -227,8 +228,9 @@ class _Accumulators:
         return d
 
     def set_state(self, d: dict):
-        for name in SERIES:
-            self.series[name] = np.array(d["series"][name], dtype=np.float64)
+        for name in SERIES:  # a series added after the checkpoint was written stays NaN
+            if name in d["series"]:
+                self.series[name] = np.array(d["series"][name], dtype=np.float64)
         self.strain = np.array(d["strain"], dtype=np.float64)
         self.k_next = int(d["k_next"])
         self.last_dt = float(d["last_dt"])
@@ -261,6 +263,8 @@ def _take_sample(spec: RunSpec, engine, acc: _Accumulators):
     acc.series["dt"][k] = acc.last_dt
     acc.series["n_steps"][k] = float(engine.n_steps)
     acc.series["kn"][k] = float(getattr(engine.params, "kn", math.nan))
+    acc.series["layer_order"][k] = layer_structure_factor(np.asarray(engine.x)[:, 1],
+                                                          float(engine.box[1]))[0]
     acc.strain[k] = float(engine.strain) - spec.strain0
     if not math.isfinite(acc.series["eta_r"][k]):
         raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
