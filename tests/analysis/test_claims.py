@@ -73,3 +73,20 @@ def test_finite_size_rows(tmp_path):
     rows = {r["claim"]: r for r in claims.claims_table(rheo, fitting.fit_rheology(rheo))}
     row = rows["normal_a0.20_N60 vs normal_a0.20: eta_r difference at N=60 (2 phi)"]
     assert np.isfinite(row["our_value"]) and row["agrees"] in ("yes", "no")
+
+
+def test_reduction_rows_caution_when_the_mono_reference_is_layered(rheo_fits):
+    rheo, fits = rheo_fits
+    name = "eta_r reduction from mono, normal_a0.20, phi=0.60"
+    plain = {r["claim"]: r for r in claims.claims_table(rheo, fits)}[name]
+    assert "layered" not in plain["criterion"]  # no layer_order (synthetic runs): no caution
+    order = np.full((rheo.sizes["case"], rheo.sizes["phi"]), 4.0)
+    layered = rheo.assign(layer_order=(("case", "phi"), order))
+    by = {r["claim"]: r for r in claims.claims_table(layered, fits)}
+    assert "layered" not in by[name]["criterion"]  # disordered: no caution
+    layered["layer_order"].loc[dict(case="mono")] = np.where(
+        np.isclose(layered["phi"], 0.6), 15.0, 4.0)
+    by = {r["claim"]: r for r in claims.claims_table(layered, fits)}
+    for claim in (name, "eta_r reduction from mono at the zeta minimum, delta=4, phi=0.60"):
+        assert "mono reference is layered (S_y = 15)" in by[claim]["criterion"]
+        assert by[claim]["our_value"] == plain["our_value"] or claim != name  # value unchanged

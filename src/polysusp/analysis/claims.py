@@ -120,11 +120,25 @@ def rms_z(rheo, case_a, case_b, name="eta_r") -> tuple[float, int]:
     return float(np.sqrt(np.mean(np.square(zs)))), len(zs)
 
 
+def _layered_caution(rheo: xr.Dataset, case: str, phi: float) -> str:
+    """'; the <case> reference is layered (S_y = ...)' when its layer order at phi exceeds
+    polysusp.sim.structure.LAYERED (its eta_r is then lowered), else ''."""
+    from ..sim.structure import LAYERED
+
+    if "layer_order" not in rheo:
+        return ""
+    s, _ = _point(rheo.assign(layer_order_err=rheo["layer_order"]), case, phi, "layer_order")
+    if np.isfinite(s) and s > LAYERED:
+        return f"; the {case} reference is layered (S_y = {s:.0f}), its eta_r lowered"
+    return ""
+
+
 def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
                  deltas=(2, 3, 4), collapse_tolerance: float = 0.15) -> list[dict]:
     """All claim rows (see module docstring)."""
     rows = []
     vm, em = _point(rheo, "mono", phi)
+    caution = _layered_caution(rheo, "mono", phi)
     # 1. zeta at the viscosity minimum, per delta
     minima = {}
     for d in deltas:
@@ -145,7 +159,7 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
         r, re_ = math.nan, math.nan
     rows.append(_row(f"eta_r reduction from mono at the zeta minimum, delta={dmax:g}, "
                      f"phi={phi:.2f}", "> 0.90", r, re_, r + 2 * re_ >= 0.90,
-                     "our value + 2 errors >= 0.90"))
+                     "our value + 2 errors >= 0.90" + caution))
     # 3. reduction grows with delta
     ds_ = [d for d in deltas if d in minima]
     if len(ds_) >= 2:
@@ -162,7 +176,7 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6,
         r, re_ = reduction(v, e, vm, em) if np.isfinite(v) and np.isfinite(vm) else (math.nan,) * 2
         rows.append(_row(f"eta_r reduction from mono, {case}, phi={phi:.2f}", paper, r, re_,
                          abs(r - target) <= 0.10 + 2 * re_,
-                         f"|our - {target:.2f}| <= 0.10 + 2 errors"))
+                         f"|our - {target:.2f}| <= 0.10 + 2 errors" + caution))
     # 4b. log-normal below normal at similar a_max/a_min (alpha 0.3 vs 0.2)
     vn, en = _point(rheo, "normal_a0.20", phi)
     vl, el = _point(rheo, "lognormal_a0.30", phi)
