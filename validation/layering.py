@@ -11,25 +11,17 @@ largest post-transient S_y has median 4.1 and reaches 13 in runs without other s
 Found with it (default tier, N = 200, phi = 0.6): the monodisperse run reaches S_y = 20 at
 strain 2 (11 at 4; wavelength 1.86), the largest of all runs, while its eta_r (block means)
 drops from 400-1200 to about 200 after strain 2: shear-induced layering. See the issue-5 closing
-note.
+note. Runs written since then carry S_y at every sample (series ``layer_order``, from
+polysusp.sim.structure); its post-transient mean is ``layer_order`` in rheology.nc.
 """
 
 from __future__ import annotations
 
 import argparse
 
-import numpy as np
 import xarray as xr
 
-
-def layer_structure_factor(x: np.ndarray, length: float, lam=(1.3, 2.3)) -> tuple[float, float]:
-    """(max S(k), its wavelength) over k = 2 pi n / length with wavelength in ``lam``."""
-    n = np.arange(1, int(length / lam[0]) + 2)
-    wavelength = length / n
-    n = n[(wavelength > lam[0]) & (wavelength < lam[1])]
-    k = 2 * np.pi * n / length
-    s = np.abs(np.exp(1j * np.outer(k, x)).sum(axis=1)) ** 2 / len(x)
-    return float(s.max()), float(length / n[s.argmax()])
+from polysusp.sim.structure import layer_structure_factor
 
 
 def main(argv=None) -> None:
