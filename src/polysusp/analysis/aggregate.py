@@ -206,7 +206,7 @@ def build_rheology(
         layer_max = np.nanmax(layer, axis=2)
     data["layer_order"] = _var(layer_max, ("case", "phi"), "", "1",
                                "post-transient mean of the layer structure factor S_y "
-                               "(largest over seeds; polysusp.sim.structure): ~4 disordered, "
+                               "(largest over seeds; polysusp.sim.structure): 2-3 disordered, "
                                f"> {LAYERED:g} layered; NaN for run files without it")
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
     cc = {}

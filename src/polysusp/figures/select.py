@@ -139,5 +139,5 @@ def layered_note(ds: xr.Dataset, cases, phis=None) -> str | None:
                 found.append(f"{case} at phi = {phi:g} (S_y = {s:.0f})")
     if not found:
         return None
-    return (f"layered under shear (layer order S_y > {LAYERED:g}, ~4 when disordered), "
+    return (f"layered under shear (layer order S_y > {LAYERED:g}, 2-3 when disordered), "
             "eta_r lowered: " + ", ".join(found))

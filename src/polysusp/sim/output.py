@@ -39,7 +39,7 @@ SERIES = {
     "mean_overlap": ("1", "mean overlap delta / abar over contacts"),
     "contact_number": ("1", "contacts per particle, 2 n_contacts / N"),
     "layer_order": ("1", "layer structure factor S_y along the gradient (sim.structure): "
-                         "~4 disordered, >> 8 layered"),
+                         "2-3 disordered, > 6 layered"),
     "dt": ("1", "last adaptive time step before the sample, in strain (NaN at the first sample)"),
     "n_steps": ("1", "time steps taken since the start of the run"),
     "kn": ("6 pi eta0 a_ref gammadot", "normal spring constant in force at the sample"),
