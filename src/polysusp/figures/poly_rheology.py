@@ -109,7 +109,7 @@ def plot(prepared: dict, out_pdf, out_png) -> None:
 
         handles += [Line2D([], [], color="k", ls="-"), Line2D([], [], color="k", ls="--")]
         labels += ["polydisperse", "equiv. bidisperse"]
-        fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 6),
+        fig.legend(handles, labels, loc="outside upper center", ncol=min(len(labels), 6),
                    fontsize=7)
     style.figure_note(fig, prepared["notes"])
     style.save_figure(fig, out_pdf, out_png)
