@@ -71,3 +71,20 @@ def test_error_method_states_the_block_length_and_count():
     assert "about 0.5 strain (>= 4 blocks)" in text
     assert "block_strain" not in text and "min_blocks" not in text
     assert snippets.error_method_text({}) == "not recorded"
+
+
+def test_layered_sentence_names_layered_points_or_says_none(tmp_path):
+    import numpy as np
+
+    from polysusp.figures import synthetic
+
+    rheo = synthetic.rheology()
+    assert "predate" in snippets.layered_sentence(rheo)
+    order = np.full((rheo.sizes["case"], rheo.sizes["phi"]), 2.5)
+    rheo = rheo.assign(layer_order=(("case", "phi"), order))
+    assert snippets.layered_sentence(rheo).startswith("No run of this tier is layered")
+    rheo["layer_order"].loc[dict(case="mono")] = np.where(np.isclose(rheo["phi"], 0.6), 9.0, 2.5)
+    text = snippets.layered_sentence(rheo)
+    assert "mono at phi = 0.6 (S_y = 9)" in text and "bi_d" not in text
+    assert r"\newcommand{\LayeredSentence}" in snippets.highlights_tex(
+        rheo, synthetic.maron_pierce(rheo))
