@@ -19,8 +19,8 @@ import xarray as xr
 
 from ..errors import UserError
 from . import pairdist
-from .campaign import parse_case
 from ..sim.structure import LAYERED
+from .campaign import parse_case
 from .timeavg import ERROR_METHOD, autocorrelation_strain, blocks, pooled_stats
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
@@ -244,6 +244,25 @@ def build_rheology(
                "min_blocks": min_blocks, "provenance": _provenance(run_files, runs)},
     )
     return ds
+
+
+def layered_points(rheology: xr.Dataset, cases=None, phis=None) -> list[tuple[str, float, float]]:
+    """(case, phi, S_y) of the simulated points whose time-averaged ``layer_order`` exceeds
+    :data:`polysusp.sim.structure.LAYERED` (shear-induced layering lowers eta_r), restricted to
+    ``cases`` and ``phis`` when given. Empty for datasets without ``layer_order``."""
+    if "layer_order" not in rheology:
+        return []
+    names = [str(c) for c in rheology["case"].values]
+    all_phi = np.asarray(rheology["phi"].values, dtype=float)
+    order = np.asarray(rheology["layer_order"].values, dtype=float)
+    mask = np.asarray(rheology["mask"].values, dtype=bool)
+    keep_phi = np.ones(all_phi.size, bool) if phis is None else np.array(
+        [np.any(np.isclose(p, list(phis), atol=1e-6)) for p in all_phi], dtype=bool)
+    wanted = set(names) if cases is None else {str(c) for c in cases}
+    return [(c, float(all_phi[j]), float(order[i, j]))
+            for i, c in enumerate(names) if c in wanted
+            for j in range(all_phi.size)
+            if mask[i, j] and keep_phi[j] and np.isfinite(order[i, j]) and order[i, j] > LAYERED]
 
 
 def _group_by_case(run_files: list[str]) -> dict[str, list[tuple[str, xr.Dataset, float]]]:

@@ -25,6 +25,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .aggregate import layered_points
+
 COLUMNS = ("claim", "paper_value", "our_value", "error", "agrees", "criterion")
 
 
@@ -121,15 +123,11 @@ def rms_z(rheo, case_a, case_b, name="eta_r") -> tuple[float, int]:
 
 
 def _layered_caution(rheo: xr.Dataset, case: str, phi: float) -> str:
-    """'; the <case> reference is layered (S_y = ...)' when its layer order at phi exceeds
-    polysusp.sim.structure.LAYERED (its eta_r is then lowered), else ''."""
-    from ..sim.structure import LAYERED
-
-    if "layer_order" not in rheo:
-        return ""
-    s, _ = _point(rheo.assign(layer_order_err=rheo["layer_order"]), case, phi, "layer_order")
-    if np.isfinite(s) and s > LAYERED:
-        return f"; the {case} reference is layered (S_y = {s:.0f}), its eta_r lowered"
+    """'; the <case> reference is layered (S_y = ...)' when it is layered at phi
+    (:func:`.aggregate.layered_points`; its eta_r is then lowered), else ''."""
+    points = layered_points(rheo, [case], [phi])
+    if points:
+        return f"; the {case} reference is layered (S_y = {points[0][2]:.0f}), its eta_r lowered"
     return ""
 
 

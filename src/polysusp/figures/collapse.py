@@ -50,7 +50,23 @@ def _bidisperse_cases(rheology, deltas, zeta, tol=0.011):
 
 def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: float = 0.65,
             with_mono: bool = True) -> dict:
-    """``series``: list of dicts (see :func:`series`) with a ``label``; ``notes``."""
+    """``series``: list of dicts (see :func:`series`) with a ``label``; ``notes`` (including
+    the layered points drawn)."""
+    out = bidisperse_series(rheology, fits, deltas, zeta, with_mono)
+    add_layered_note(rheology, out)
+    return out
+
+
+def add_layered_note(rheology: xr.Dataset, prepared: dict) -> None:
+    """Append to ``prepared["notes"]`` the layered points among the drawn ``series``."""
+    layered = select.layered_note(rheology, [s["case"] for s in prepared["series"]])
+    if layered:
+        prepared["notes"].append(layered)
+
+
+def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
+                      zeta: float = 0.65, with_mono: bool = True) -> dict:
+    """Series and notes of :func:`prepare` before the layered note (figure 7 adds series)."""
     select.require(rheology, ("eta_r", "eta_r_err", "mask"), "rheology dataset")
     select.require(fits, ("phi_m",), "Maron-Pierce fit dataset")
     notes: list[str] = []
@@ -73,9 +89,6 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             notes.append(f"{case}: no Maron-Pierce fit")
         s["label"] = "monodisperse" if case == "mono" else rf"$\delta = {d:g}$"
         out.append(s)
-    layered = select.layered_note(rheology, [s["case"] for s in out])
-    if layered:
-        notes.append(layered)
     return {"zeta": float(zeta), "series": out, "notes": notes}
 
 

@@ -20,10 +20,10 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             families=("normal", "lognormal")) -> dict:
     """``series`` of figure 5 (``group`` "bidisperse") followed by one series per
     polydisperse case (``group`` = family, with ``alpha``), sorted by family then alpha."""
-    base = collapse.prepare(rheology, fits, deltas=deltas, zeta=zeta)
+    base = collapse.bidisperse_series(rheology, fits, deltas=deltas, zeta=zeta)
     for s in base["series"]:
         s["group"] = "bidisperse"
-    notes = [n for n in base["notes"] if not n.startswith("layered under shear")]
+    notes = list(base["notes"])
     t = select.case_table(rheology)
     out = list(base["series"])
     for fam in families:
@@ -46,10 +46,9 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             notes.append("no Maron-Pierce fit (not shown): " + ", ".join(unfitted))
         elif not idx:
             notes.append(f"no {fam} suspensions in this tier")
-    layered = select.layered_note(rheology, [s["case"] for s in out])
-    if layered:
-        notes.append(layered)
-    return {"zeta": float(zeta), "series": out, "notes": notes}
+    prepared = {"zeta": float(zeta), "series": out, "notes": notes}
+    collapse.add_layered_note(rheology, prepared)
+    return prepared
 
 
 def plot(prepared: dict, out_pdf, out_png) -> None:

@@ -120,24 +120,17 @@ def values(ds: xr.Dataset, case: str, quantity: str, phi=None) -> tuple:
 
 def layered_note(ds: xr.Dataset, cases, phis=None) -> str | None:
     """A figure note naming the simulated (case, phi) among ``cases`` (and ``phis``, default
-    all) whose time-averaged layer order exceeds :data:`polysusp.sim.structure.LAYERED`
-    (shear-induced layering lowers eta_r), or None. Datasets without ``layer_order``: None."""
+    all) that are layered (:func:`polysusp.analysis.aggregate.layered_points`), or None."""
+    from ..analysis.aggregate import layered_points
     from ..sim.structure import LAYERED
 
-    if "layer_order" not in ds:
-        return None
-    names = set(np.asarray(ds["case"].values).astype(str))
-    found = []
-    for case in cases:
-        if case not in names:
-            continue
-        order = np.asarray(ds["layer_order"].sel(case=case).values, dtype=float)
-        mask = np.asarray(ds["mask"].sel(case=case).values, dtype=bool)
-        for phi, s, m in zip(np.asarray(ds["phi"].values, dtype=float), order, mask):
-            if m and np.isfinite(s) and s > LAYERED and (
-                    phis is None or np.any(np.isclose(phi, list(phis), atol=1e-6))):
-                found.append(f"{case} at phi = {phi:g} (S_y = {s:.0f})")
+    found = layered_points(ds, cases, phis)
     if not found:
         return None
     return (f"layered under shear (layer order S_y > {LAYERED:g}, 2-3 when disordered), "
-            "eta_r lowered: " + ", ".join(found))
+            "eta_r lowered: " + describe_points(found))
+
+
+def describe_points(points) -> str:
+    """'mono at phi = 0.6 (S_y = 9), ...' for (case, phi, S_y) triples."""
+    return ", ".join(f"{c} at phi = {p:g} (S_y = {s:.0f})" for c, p, s in points)

@@ -211,16 +211,17 @@ def layered_sentence(rheology: xr.Dataset) -> str:
     """One sentence on shear-induced layering for the paper's discussion: which (case, phi)
     have a time-averaged layer order above polysusp.sim.structure.LAYERED, that none do, or
     that the run files predate the measurement."""
+    from ..analysis.aggregate import layered_points
     from ..sim.structure import LAYERED
 
     if "layer_order" not in rheology or not np.isfinite(rheology["layer_order"].values).any():
         return ("The run files of this tier predate the layer-order measurement, so shear-"
                 "induced layering is not checked here.")
-    note = select.layered_note(rheology, [str(c) for c in rheology["case"].values])
-    if note is None:
+    points = layered_points(rheology)
+    if not points:
         return (f"No run of this tier is layered: the time-averaged layer structure factor "
                 f"S_y stays below {LAYERED:g} everywhere (2-3 when disordered).")
-    found = note.split("eta_r lowered: ", 1)[1]
+    found = select.describe_points(points)
     return (f"Some runs order into layers normal to the velocity gradient under shear (time-"
             f"averaged layer structure factor S_y above {LAYERED:g}, against 2-3 when "
             f"disordered), which lowers their viscosity: {found}. Statements that use these "
