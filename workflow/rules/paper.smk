@@ -55,7 +55,7 @@ rule paper_snippets:
         runtime=5,
     params:
         summary=lambda w: campaign_summary(config),
-        outdir="results/paper/generated",
+        outdir=lambda w, output: str(Path(output[0]).parent),
     script:
         "../scripts/paper_snippets.py"
 
