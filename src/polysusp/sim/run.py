@@ -47,9 +47,9 @@ import numpy as np
 from ..errors import SimulationError, UserError
 from .checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
 from .output import SERIES, build_run_dataset, tensor_components, write_run_file
-from .structure import layer_structure_factor
 from .pairhist import PairHistogram
 from .progress import Progress
+from .structure import layer_structure_factor
 
 SIX_PI = 6.0 * math.pi
 SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn", "layer_order")]
@@ -453,7 +453,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
     ds = _dataset(spec, engine, acc)
-    if keep_checkpoint:
+    if keep_checkpoint and (payload is None or steps > 0):  # else the one on disk is final
         write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
     write_run_file(ds, out_path)
     if ckpt.exists() and not keep_checkpoint:
