@@ -3,6 +3,7 @@
 Usage:
     python benchmarks/bench_precision.py [--baseline 8325d2a] [--cases mono500,bi3_500,logn1000]
         [--transient 0.5] [--measure 0.5] [--rounds 1] [--workdir DIR] [--keep]
+        [--new-args "--springs implicit --solver dilu --disp-max 0.002"]
 
 For every case, one initial configuration is made (``sim.initial.random_configuration`` of the
 working tree, its CPU cost reported) and written in LF_DEM format; then the baseline and the
@@ -113,13 +114,14 @@ def make_start(name: str, work: Path, env) -> tuple[Path, float]:
     return conf, cpu
 
 
-def run_child(conf: Path, pythonpath: Path, transient: float, measure: float, out: Path) -> dict:
+def run_child(conf: Path, pythonpath: Path, transient: float, measure: float, out: Path,
+              extra: tuple[str, ...] = ()) -> dict:
     env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
                OMP_NUM_THREADS="1")
     strain = round(transient + measure, 2)
     cmd = [sys.executable, str(HERE / "_precision_child.py"), str(out.with_suffix(".json")), "--",
            "--init-config", str(conf), "--strain", f"{strain:g}", "--transient", f"{transient:g}",
-           "--no-progress", "-o", str(out)]
+           "--no-progress", "-o", str(out), *extra]
     cpu = child_cpu(cmd, env)
     rec = json.loads(out.with_suffix(".json").read_text())
     rec["cpu_process"] = cpu
@@ -194,6 +196,9 @@ def main():
     ap.add_argument("--rounds", type=int, default=1, help="baseline/new alternations per case")
     ap.add_argument("--workdir", help="keep inputs and run files here (default: a temp dir)")
     ap.add_argument("--json", help="write all numbers to this file")
+    ap.add_argument("--new-args", default="",
+                    help="extra `polysusp simulate` options for the working tree's runs only, "
+                         "e.g. \"--springs implicit --solver dilu --disp-max 0.002\"")
     ap.add_argument("--starts", help="directory with <case>.conf LF_DEM start files to use "
                                      "instead of new random configurations (saves their cost)")
     args = ap.parse_args()
@@ -211,7 +216,8 @@ def main():
                            capture_output=True, text=True).stdout.strip()
     print(f"CPU: {cpu_model()}, {os.cpu_count()} logical cores; load {os.getloadavg()[0]:.1f}")
     print(f"baseline {args.baseline} vs working tree {head}{' (modified)' if dirty else ''}; "
-          f"transient {args.transient}, measured {args.measure} strain, {args.rounds} round(s)")
+          f"transient {args.transient}, measured {args.measure} strain, {args.rounds} round(s)"
+          + (f"; working tree with {args.new_args}" if args.new_args else ""))
     for src in (base_src, new_src):
         warm_cache(src, work)
     env_new = dict(os.environ, PYTHONPATH=str(new_src), NUMBA_NUM_THREADS="1")
@@ -229,7 +235,8 @@ def main():
         for r in range(args.rounds):
             for tag, src in (("base", base_src), ("new", new_src)):
                 rec = run_child(conf, src, args.transient, args.measure,
-                                work / f"{name}_{tag}_{r}.nc")
+                                work / f"{name}_{tag}_{r}.nc",
+                                tuple(args.new_args.split()) if tag == "new" else ())
                 a = analyse(rec, args.transient)
                 runs[tag].append(a)
                 print(f"  {tag} round {r}: {a['cpu_per_strain']:.0f} CPU s/strain, "

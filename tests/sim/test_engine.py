@@ -171,3 +171,28 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
         e2.step()
     assert np.array_equal(e.x, e2.x) and e.strain == e2.strain
     assert np.array_equal(e.state.xi, e2.state.xi)
+
+
+def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps():
+    """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs with
+    D-ILU at disp_max 2e-3 track LF_DEM's explicit predictor-corrector (the default) at
+    disp_max 1e-3 (mean eta_r over strain 0.02-0.06 within 1 %; measured 0.26 %) with at most
+    60 % of its steps."""
+    from polysusp.sim.initial import random_configuration
+
+    a = np.ones(60)
+    x, box = random_configuration(a, 0.6, 3)
+
+    def run(**kw):
+        e = Engine(x, a, box, ModelParams(mu=0.2, kn=5e4, **kw))
+        eta = []
+        while e.strain < 0.06 - 1e-12:
+            e.step(max_dt=0.06 - e.strain)
+            if e.strain > 0.02:
+                eta.append(e.sample().eta_r)
+        return np.mean(eta), e.n_steps
+
+    ref, n_ref = run()
+    new, n_new = run(springs="implicit", solver="dilu", disp_max=2e-3)
+    assert new == pytest.approx(ref, rel=0.01)
+    assert n_new < 0.6 * n_ref

@@ -40,7 +40,7 @@ def field_default(cls, name):
     return {f.name: f.default for f in dataclasses.fields(cls)}[name]
 
 
-MODEL = ["mu", "tc", "disp_max", "solver"]
+MODEL = ["mu", "tc", "disp_max", "springs", "solver"]
 RUN = ["sample_interval", "checkpoint_every", "transient"]
 
 
@@ -60,6 +60,7 @@ def test_model_keys_of_the_schema_are_model_params_fields():
 
 def test_model_choices_are_model_params_choices():
     assert tuple(node("simulation.model.solver")["enum"]) == params.SOLVERS
+    assert tuple(node("simulation.model.springs")["enum"]) == params.SPRINGS
 
 
 @pytest.mark.parametrize("key", RUN)

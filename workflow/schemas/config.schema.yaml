@@ -199,6 +199,13 @@ properties:
             type: number
             exclusiveMinimum: 0
             default: 0.001
+          springs:
+            description: >-
+              Tangential springs of sticking contacts: explicit in the predictor-corrector as
+              in LF_DEM, or linearly implicit (experimental; docs/simulator.md).
+            type: string
+            enum: [explicit, implicit]
+            default: explicit
           solver:
             description: Linear solver of the resistance problem.
             type: string

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
-from .params import LUBRICATION_MODELS, ROT_STRESSLETS, SOLVERS, ModelParams
+from .params import LUBRICATION_MODELS, ROT_STRESSLETS, SOLVERS, SPRINGS, ModelParams
 from .run import RunSpec
 
 
@@ -92,6 +92,11 @@ def register(subparsers) -> None:
                           "lubrication at contact)")
     mod.add_argument("--disp-max", type=float, default=field_default(ModelParams, "disp_max"),
                      help="largest non-affine displacement per step, in a_ref (%(default)s)")
+    mod.add_argument("--springs", choices=SPRINGS, default=field_default(ModelParams, "springs"),
+                     help="tangential springs of sticking contacts: explicit in the "
+                          "predictor-corrector as in LF_DEM, or linearly implicit "
+                          "(experimental, stable at --disp-max 0.002, but eta_r 6-12 %% low "
+                          "at phi 0.6; docs/simulator.md) (%(default)s)")
     mod.add_argument("--sd-coeff", type=float, default=field_default(ModelParams, "sd_coeff"),
                      help="one-body Stokes drag factor (%(default)s)")
     mod.add_argument("--lubrication", choices=LUBRICATION_MODELS,
@@ -207,7 +212,8 @@ def build_spec(args):
         meta["kn_rule"] = "given"
     params = ModelParams(mu=args.mu, kn=kn, kt=args.kt, tc=args.tc, disp_max=args.disp_max,
                          sd_coeff=args.sd_coeff, lubrication=args.lubrication,
-                         rot_stresslet=args.rot_stresslet, solver=args.solver)
+                         rot_stresslet=args.rot_stresslet, solver=args.solver,
+                         springs=args.springs)
     return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
                    transient=transient, sample_interval=args.sample_interval, x=x, box=box,
                    snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,

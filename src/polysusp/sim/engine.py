@@ -311,14 +311,17 @@ class Engine:
                                st.pj, p.kn, p.kt, p.mu)
 
     # ------------------------------------------------------------------ solve
-    def _solve(self, tol: float | None = None):
-        """Assemble R_FU and b at the current geometry; solve for Y = (V, W)."""
+    def _solve(self, tol: float | None = None, h_spring: float = 0.0):
+        """Assemble R_FU and b at the current geometry; solve for Y = (V, W).
+
+        h_spring > 0: the sticking tangential springs implicit over that step (see
+        :func:`polysusp.sim.resistance.assemble`)."""
         p, st, pb, w = self.params, self.state, self.pairs, self.work
         tol = p.solver_tol if tol is None else tol
         pb.n_active = assemble(st.a, st.pi, st.pj, pb.kind, pb.nvec, pb.dvec, pb.gap, st.xi,
                                p.roughness, p.lubrication == "tangential", p.sd_coeff,
                                p.dashpot_normal, p.dashpot_tangential, p.kn, p.kt, w.D, pb.C,
-                               w.b, pb.active)
+                               w.b, pb.active, h_spring, p.mu)
         if p.solver == "direct":
             st.Y = _solver.solve_direct(w.D, pb.C, st.pi, st.pj, pb.active, pb.n_active, w.b)
             w.last_iterations = 1
@@ -376,7 +379,11 @@ class Engine:
             self._build_pairs()
             self._update_geometry()
         pb = self.pairs
-        Vm, Wm = self._solve()
+        h = 0.0
+        if p.springs == "implicit":
+            h = min(p.disp_max / st.vslip_max if st.vslip_max > 0 else math.inf,
+                    p.disp_max, max_dt)
+        Vm, Wm = self._solve(h_spring=h)
         vmax = max(float(np.sqrt((Vm**2).sum(axis=1)).max()), st.vslip_max)
         dt = p.disp_max / vmax if vmax > 0 else math.inf
         dt = min(dt, p.disp_max, max_dt)
@@ -396,7 +403,7 @@ class Engine:
         wrap_positions(x, Lx, Ly, Lz, s_le)
         self._update_geometry()
         self._update_contacts()
-        Vp, Wp = self._solve()
+        Vp, Wp = self._solve(h_spring=h)
         # corrector
         Va = 0.5 * (Vm + Vp)
         Wa = 0.5 * (Wm + Wp)

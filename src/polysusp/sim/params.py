@@ -14,6 +14,7 @@ from ..errors import UserError
 LUBRICATION_MODELS = ("tangential", "normal")
 ROT_STRESSLETS = ("lfdem", "jeffrey")
 SOLVERS = ("pcg", "dilu", "direct")
+SPRINGS = ("explicit", "implicit")
 
 
 @dataclass(frozen=True)
@@ -32,8 +33,14 @@ class ModelParams:
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
     solver: "pcg" (block-Jacobi preconditioned CG in numba), "dilu" (CG preconditioned by a
-        block D-ILU factorisation, serial: half the iterations, but slower per solve so far,
-        issue 11) or "direct" (sparse LU).
+        block D-ILU factorisation, serial: a third to a half of the iterations, but dearer
+        per iteration; it pays only with implicit springs, issue 11) or "direct" (sparse LU).
+    springs: "explicit": LF_DEM's scheme, the tangential springs explicit in the
+        predictor-corrector (stable only for dt below ~2 R_t / (kt abar), which disp_max 1e-3
+        keeps); "implicit" (experimental): the springs of sticking contacts linearly implicit
+        (kt abar times the step bound enters R_FU in both stages), stable at disp_max 2e-3
+        and 4e-3, but at phi = 0.6 its eta_r is 6-12 % below the explicit scheme's
+        (docs/simulator.md, issue 11), so not the default.
     solver_tol: relative residual for "pcg" in the time steps.
     sample_tol: relative residual for the solve behind each stress sample (tight, so that a
         sampled stress does not depend on the stepping tolerance; samples are rare).
@@ -52,6 +59,7 @@ class ModelParams:
     rot_stresslet: str = "lfdem"
     skin: float = 0.3
     solver: str = "pcg"
+    springs: str = "explicit"
     solver_tol: float = 1.0e-6
     sample_tol: float = 1.0e-10
     solver_maxiter: int = 20000
@@ -75,6 +83,7 @@ class ModelParams:
             (self.rot_stresslet in ROT_STRESSLETS,
              f"rot_stresslet must be one of {ROT_STRESSLETS} (got {self.rot_stresslet!r})"),
             (self.solver in SOLVERS, f"solver must be one of {SOLVERS} (got {self.solver!r})"),
+            (self.springs in SPRINGS, f"springs must be one of {SPRINGS} (got {self.springs!r})"),
             (self.solver_tol > 0, f"solver_tol must be > 0 (got {self.solver_tol})"),
             (self.sample_tol > 0, f"sample_tol must be > 0 (got {self.sample_tol})"),
         ]

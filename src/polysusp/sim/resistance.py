@@ -15,6 +15,8 @@ Units: resistances / (6 pi eta0), forces in 6 pi eta0 a_ref^2 gammadot, gammadot
 
 from __future__ import annotations
 
+import math
+
 from numba import njit
 
 from .geometry import CONTACT, LUB
@@ -82,8 +84,16 @@ def _add_pair_load(b, i, j, fx, fy, fz, tx, ty, tz, ci, cj):
 
 @njit(cache=True)
 def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coeff,
-             beta_n, beta_t, kn, kt, D, C, b, active):
-    """Fill D, C, b and the active-pair list in place; return the number of active pairs."""
+             beta_n, beta_t, kn, kt, D, C, b, active, h_spring=0.0, mu=0.0):
+    """Fill D, C, b and the active-pair list in place; return the number of active pairs.
+
+    ``h_spring`` > 0 [strain] treats the tangential springs of sticking contacts (|F_t| below
+    mu F_n) linearly implicitly over a step of that length: each such contact gets the
+    resistance h kt abar |P u|^2 of its contact-point slip u = V_j - V_i + a_i n x W_i +
+    a_j n x W_j; the affine dashpot forcing below, written with the same coefficients, then
+    carries h kt abar P u_inf, the spring force gained from the affine slip over the step. 0
+    gives the plain R_FU of docs/model.md §5.2.
+    """
     N = a.shape[0]
     for i in range(N):
         for r in range(6):
@@ -115,6 +125,18 @@ def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coe
         else:
             lam_x, lam_y = beta_n, beta_t
         X, Y, bi, bj, cii, cij, cjj = resistance_coefficients(ai, aj, lam_x, lam_y)
+        k_imp = 0.0
+        if kd == CONTACT and h_spring > 0.0 and mu > 0.0:
+            abar = 0.5 * s
+            ft = kt * abar * math.sqrt(xi[p, 0] ** 2 + xi[p, 1] ** 2 + xi[p, 2] ** 2)
+            if ft < mu * kn * abar * (-gap[p]) * (1.0 - 1e-9):
+                k_imp = h_spring * kt * abar
+                Y += k_imp
+                bi -= k_imp * ai
+                bj -= k_imp * aj
+                cii += k_imp * ai * ai
+                cij += k_imp * ai * aj
+                cjj += k_imp * aj * aj
         _add_pair_blocks(D, C, p, i, j, nx, ny, nz, X, Y, bi, bj, cii, cij, cjj)
         active[n_active] = p
         n_active += 1
