@@ -35,6 +35,7 @@ import json
 import math
 import os
 import platform
+import shlex
 import shutil
 import subprocess
 import sys
@@ -221,6 +222,7 @@ def main():
     for src in (base_src, new_src):
         warm_cache(src, work)
     env_new = dict(os.environ, PYTHONPATH=str(new_src), NUMBA_NUM_THREADS="1")
+    new_args = tuple(shlex.split(args.new_args))
     results = {}
     for name in cases:
         given = Path(args.starts) / f"{name}.conf" if args.starts else None
@@ -236,7 +238,7 @@ def main():
             for tag, src in (("base", base_src), ("new", new_src)):
                 rec = run_child(conf, src, args.transient, args.measure,
                                 work / f"{name}_{tag}_{r}.nc",
-                                tuple(args.new_args.split()) if tag == "new" else ())
+                                new_args if tag == "new" else ())
                 a = analyse(rec, args.transient)
                 runs[tag].append(a)
                 print(f"  {tag} round {r}: {a['cpu_per_strain']:.0f} CPU s/strain, "

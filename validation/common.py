@@ -19,12 +19,18 @@ def sampled_run(eng, strain: float, fields: tuple[str, ...], interval: float = 0
     return np.array(rows)
 
 
-def block_mean(strain, values, start, block=1.0):
-    """Mean over strain >= start and the standard error from block means (blocks of ``block``)."""
+def block_means(strain, values, start, block=1.0) -> np.ndarray:
+    """Means of ``values`` (samples along axis 0, any trailing shape) over consecutive blocks
+    of ``block`` strain from ``start``; blocks without samples are skipped."""
     keep = strain >= start
     s, v = strain[keep], values[keep]
     edges = np.arange(start, s.max() + 1e-12, block)
-    means = np.asarray([v[(s >= lo) & (s < lo + block)].mean() for lo in edges
-                        if ((s >= lo) & (s < lo + block)).sum()])
+    return np.asarray([v[(s >= lo) & (s < lo + block)].mean(axis=0) for lo in edges
+                       if ((s >= lo) & (s < lo + block)).sum()])
+
+
+def block_mean(strain, values, start, block=1.0):
+    """Mean over strain >= start and the standard error from block means (blocks of ``block``)."""
+    means = block_means(strain, values, start, block)
     err = means.std(ddof=1) / np.sqrt(len(means)) if len(means) > 1 else np.nan
-    return v.mean(), err, len(means)
+    return values[strain >= start].mean(), err, len(means)

@@ -7,11 +7,12 @@ of sticking contacts linearly implicit, D-ILU preconditioned CG, disp_max = 2e-3
 the same random configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt
 = kn/2) and mu = 0.2. For each case and variant the script pools the block means (blocks of
 ``--block`` strain after ``--transient``) of all seeds and prints eta_r, N1, N2, Pi as mean +-
-standard error, their difference in combined sigma, steps and CPU seconds per strain.
+standard error of the seed means, their difference in combined sigma, steps and CPU seconds
+per strain. ``--from-json`` re-summarises saved runs.
 
 Usage: python validation/matched_springs.py [--cases mono_0.60,bi2_0.58] [--n 250]
        [--seeds 1,2] [--variants baseline,implicit_2e-3] [--strain 3] [--transient 1]
-       [--block 0.5] [--jobs 1] [--json FILE]
+       [--block 0.5] [--jobs 1] [--json FILE | --from-json FILE ...]
 """
 
 from __future__ import annotations
@@ -20,9 +21,10 @@ import argparse
 import json
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
-from common import sampled_run
+from common import block_means, sampled_run
 
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
@@ -59,15 +61,37 @@ def one_run(case: str, variant: str, seed: int, n: int, strain: float) -> dict:
             "steps": eng.n_steps, "cpu": time.process_time() - t0}
 
 
-def blocks(rows: np.ndarray, start: float, block: float) -> np.ndarray:
-    """Block means (n_blocks, n_fields) of the samples at strain >= start."""
-    s = rows[:, 0]
-    out = []
-    for lo in np.arange(start, s.max() - 1e-9, block):
-        m = (s >= lo - 1e-9) & (s < lo + block - 1e-9)
-        if m.sum():
-            out.append(rows[m, 1:].mean(axis=0))
-    return np.array(out)
+def summarise(runs: list[dict], cases, variants, transient: float, block: float) -> None:
+    """Print, per case and variant, the mean of all seeds' block means and the standard error
+    of the seed means (independent runs; block means of one run are correlated), then each
+    variant's difference from the first in combined sigma."""
+    for case in cases:
+        stats = {}
+        for variant in variants:
+            rs = [r for r in runs if r["case"] == case and r["variant"] == variant]
+            if not rs:
+                print(f"{case} {variant}: no runs")
+                continue
+            per_seed = [block_means(np.array(r["rows"])[:, 0], np.array(r["rows"])[:, 1:],
+                                    transient, block) for r in rs]
+            mean = np.concatenate(per_seed).mean(axis=0)
+            seed_means = np.array([b.mean(axis=0) for b in per_seed])
+            err = seed_means.std(axis=0, ddof=1) / np.sqrt(len(rs)) if len(rs) > 1 else (
+                np.full(len(FIELDS), np.nan))
+            stats[variant] = (mean, err)
+            cpu = sum(r["cpu"] for r in rs) / sum(r["rows"][-1][0] for r in rs)
+            steps = sum(r["steps"] for r in rs) / sum(r["rows"][-1][0] for r in rs)
+            print(f"{case} {variant:14s} seeds {sorted(r['seed'] for r in rs)} kn={rs[0]['kn']:.0f} "
+                  + "  ".join(f"{f}={m:.1f}+-{e:.1f}" for f, m, e in zip(FIELDS, mean, err))
+                  + f"  steps/strain={steps:.0f}  cpu_s/strain={cpu:.1f}", flush=True)
+        if variants[0] not in stats:
+            continue
+        m0, e0 = stats[variants[0]]
+        for variant in [v for v in variants[1:] if v in stats]:
+            m1, e1 = stats[variant]
+            z = (m1 - m0) / np.hypot(e0, e1)
+            print(f"{case} {variant} - {variants[0]} [combined sigma]: " + "  ".join(
+                f"{f}={v:+.2f}" for f, v in zip(FIELDS, z)))
 
 
 def main():
@@ -82,37 +106,25 @@ def main():
                     help=f"two or more of {', '.join(VARIANTS)}; each compared with the first")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json", help="write all runs here")
+    ap.add_argument("--from-json", nargs="+", metavar="FILE",
+                    help="summarise the runs saved by earlier --json calls instead of running")
     args = ap.parse_args()
     cases = args.cases.split(",")
     seeds = [int(s) for s in args.seeds.split(",")]
     variants = args.variants.split(",")
-    jobs = [(c, v, s, args.n, args.strain) for c in cases for s in seeds for v in variants]
-    with ProcessPoolExecutor(args.jobs) as pool:
-        runs = list(pool.map(one_run, *zip(*jobs)))
-    if args.json:
+    if args.from_json:
+        runs = [r for f in args.from_json for r in json.loads(Path(f).read_text())["runs"]]
+        runs = [r for r in runs if r["case"] in cases and r["variant"] in variants]
+    else:
+        jobs = [(c, v, s, args.n, args.strain) for c in cases for s in seeds for v in variants]
+        with ProcessPoolExecutor(args.jobs) as pool:
+            runs = list(pool.map(one_run, *zip(*jobs)))
+    if args.json and not args.from_json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "runs": runs}, fh)
-    print(f"N = {args.n}, seeds {seeds}, strain {args.strain}, transient {args.transient}, "
-          f"blocks of {args.block}")
-    for case in cases:
-        stats = {}
-        for variant in variants:
-            rs = [r for r in runs if r["case"] == case and r["variant"] == variant]
-            b = np.concatenate([blocks(np.array(r["rows"]), args.transient, args.block)
-                                for r in rs])
-            mean, err = b.mean(axis=0), b.std(axis=0, ddof=1) / np.sqrt(len(b))
-            stats[variant] = (mean, err)
-            cpu = sum(r["cpu"] for r in rs) / (len(rs) * args.strain)
-            steps = sum(r["steps"] for r in rs) / (len(rs) * args.strain)
-            print(f"{case} {variant:10s} kn={rs[0]['kn']:.0f} " + "  ".join(
-                f"{f}={m:.1f}+-{e:.1f}" for f, m, e in zip(FIELDS, mean, err))
-                + f"  steps/strain={steps:.0f}  cpu_s/strain={cpu:.1f}", flush=True)
-        m0, e0 = stats[variants[0]]
-        for variant in variants[1:]:
-            m1, e1 = stats[variant]
-            z = (m1 - m0) / np.hypot(e0, e1)
-            print(f"{case} {variant} - {variants[0]} [combined sigma]: " + "  ".join(
-                f"{f}={v:+.2f}" for f, v in zip(FIELDS, z)))
+    print(f"N = {args.n}, strain {args.strain}, transient {args.transient}, "
+          f"blocks of {args.block}; errors from the seed means")
+    summarise(runs, cases, variants, args.transient, args.block)
 
 
 if __name__ == "__main__":

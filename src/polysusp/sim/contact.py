@@ -17,6 +17,15 @@ from .geometry import CONTACT
 OMEGA_INF_Z = -0.5  # Omega_inf = -gammadot/2 e_z (docs/model.md §0)
 
 
+@njit(cache=True, inline="always")
+def spring_magnitudes(xi, gap, p, abar, kn, kt):
+    """(normal spring force kn abar delta, tangential spring force kt abar |xi|) of pair p,
+    delta = -gap its overlap (docs/model.md §4.2-4.3)."""
+    fn = kn * abar * (-gap[p])
+    ft = kt * abar * math.sqrt(xi[p, 0] ** 2 + xi[p, 1] ** 2 + xi[p, 2] ** 2)
+    return fn, ft
+
+
 @njit(cache=True)
 def increment_stretch(xi, xi0, in_contact, pi, pj, a, nvec, dvec, V, W, dt):
     """xi = xi0 + dt * v_slip for every pair in contact (docs/model.md §4.4, step 1).
@@ -86,9 +95,7 @@ def update_contacts(xi, in_contact, kind, nvec, gap, a, pi, pj, kn, kt, mu):
         xi[p, 0] -= t * nx
         xi[p, 1] -= t * ny
         xi[p, 2] -= t * nz
-        abar = 0.5 * (a[pi[p]] + a[pj[p]])
-        fn = kn * abar * (-gap[p])
-        ft = kt * abar * math.sqrt(xi[p, 0] ** 2 + xi[p, 1] ** 2 + xi[p, 2] ** 2)
+        fn, ft = spring_magnitudes(xi, gap, p, 0.5 * (a[pi[p]] + a[pj[p]]), kn, kt)
         limit = mu * fn
         if ft > limit:
             scale = limit / ft if ft > 0.0 else 0.0

@@ -370,6 +370,12 @@ class Engine:
                 f"at strain {st.strain:.6g} (step {st.n_steps}), above the abort bound "
                 f"{self.params.max_overlap_abort}; raise --kn or lower --disp-max")
 
+    def _step_bound(self, speed: float, max_dt: float) -> float:
+        """LF_DEM's step rule (docs/model.md §6.3): disp_max / speed, at most disp_max and
+        max_dt [strain]."""
+        disp_max = self.params.disp_max
+        return min(disp_max / speed if speed > 0 else math.inf, disp_max, max_dt)
+
     def step(self, max_dt: float = math.inf) -> float:
         """Advance one predictor-corrector step (docs/model.md §6.1); return dt [strain]."""
         p, st = self.params, self.state
@@ -379,14 +385,12 @@ class Engine:
             self._build_pairs()
             self._update_geometry()
         pb = self.pairs
-        h = 0.0
-        if p.springs == "implicit":
-            h = min(p.disp_max / st.vslip_max if st.vslip_max > 0 else math.inf,
-                    p.disp_max, max_dt)
+        # the implicit springs need the step before the solve: the bound from the last
+        # corrector's sliding speed (the step taken below is never longer)
+        h = self._step_bound(st.vslip_max, max_dt) if p.springs == "implicit" else 0.0
         Vm, Wm = self._solve(h_spring=h)
-        vmax = max(float(np.sqrt((Vm**2).sum(axis=1)).max()), st.vslip_max)
-        dt = p.disp_max / vmax if vmax > 0 else math.inf
-        dt = min(dt, p.disp_max, max_dt)
+        dt = self._step_bound(max(float(np.sqrt((Vm**2).sum(axis=1)).max()), st.vslip_max),
+                              max_dt)
         if not dt > 0:
             raise SimulationError(f"time step {dt} is not positive at strain {st.strain}")
         x, x0 = st.x, self.work.x0

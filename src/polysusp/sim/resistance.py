@@ -15,10 +15,9 @@ Units: resistances / (6 pi eta0), forces in 6 pi eta0 a_ref^2 gammadot, gammadot
 
 from __future__ import annotations
 
-import math
-
 from numba import njit
 
+from .contact import spring_magnitudes
 from .geometry import CONTACT, LUB
 from .lubrication import gap_factors, resistance_coefficients
 
@@ -127,10 +126,9 @@ def assemble(a, pi, pj, kind, nvec, dvec, gap, xi, roughness, tangential, sd_coe
         X, Y, bi, bj, cii, cij, cjj = resistance_coefficients(ai, aj, lam_x, lam_y)
         k_imp = 0.0
         if kd == CONTACT and h_spring > 0.0 and mu > 0.0:
-            abar = 0.5 * s
-            ft = kt * abar * math.sqrt(xi[p, 0] ** 2 + xi[p, 1] ** 2 + xi[p, 2] ** 2)
-            if ft < mu * kn * abar * (-gap[p]) * (1.0 - 1e-9):
-                k_imp = h_spring * kt * abar
+            fn, ft = spring_magnitudes(xi, gap, p, 0.5 * s, kn, kt)
+            if ft < mu * fn * (1.0 - 1e-9):  # sticking: below the Coulomb limit
+                k_imp = h_spring * kt * 0.5 * s
                 Y += k_imp
                 bi -= k_imp * ai
                 bj -= k_imp * aj
