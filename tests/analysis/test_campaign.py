@@ -146,3 +146,35 @@ def test_box_rule_matches_the_engine():
     a, _ = bidisperse_radii(3, 0.35, n - 1)
     with pytest.raises(UserError, match="periodic images"):
         random_configuration(a, 0.6, seed=0)
+
+
+def test_precision_targeted_groups():
+    """target_error/max_strain per tier or per group reach polysusp simulate; resources are
+    sized for the cap; a fixed-length job gets only the block settings of its error estimate."""
+    from types import SimpleNamespace as W
+
+    cfg = {"simulation": {**CFG["simulation"], "target_error": 0.05, "max_strain": 12.0,
+                          "block_strain": 0.5},
+           "campaign": {"groups": [
+               {"name": "dense", "mono": True, "phi": [0.6]},
+               {"name": "dilute", "mono": True, "phi": [0.5], "target_error": None}]}}
+    rules = cp.CampaignRules(cfg)
+    dense, dilute = W(case="mono", phi="0.60", seed="1"), W(case="mono", phi="0.50", seed="1")
+    assert rules.params(dense)["stop_args"] == (
+        "--block-strain 0.5 --min-blocks 4 --target-error 0.05 --max-strain 12.0")
+    assert rules.params(dilute)["stop_args"] == "--block-strain 0.5 --min-blocks 4"
+    assert rules.job(dilute).max_strain is None and rules.job(dilute).strain_cap == 3.0
+    cost = rules.sim["cost"]
+    assert rules.resources(dense) == cp.estimate_resources(100, 12.0, cost)
+    assert rules.resources(dilute) == cp.estimate_resources(100, 3.0, cost)
+    for sim, msg in (({"target_error": 0.05}, "needs max_strain"),
+                     ({"target_error": 0.05, "max_strain": 2.0}, "needs max_strain >= strain"),
+                     ({"target_error": 2.0, "max_strain": 9.0}, r"in \(0, 1\)")):
+        with pytest.raises(UserError, match=msg):
+            cp.expand_campaign({"simulation": {**CFG["simulation"], **sim},
+                                "campaign": {"groups": [{"mono": True, "phi": [0.6]}]}})
+    clash = {"simulation": CFG["simulation"], "campaign": {"groups": [
+        {"name": "a", "mono": True, "phi": [0.6]},
+        {"name": "b", "mono": True, "phi": [0.6], "target_error": 0.1, "max_strain": 9.0}]}}
+    with pytest.raises(UserError, match="target_error"):
+        cp.expand_campaign(clash)

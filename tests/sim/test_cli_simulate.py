@@ -137,6 +137,11 @@ def test_radius_sources(tmp_path):
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--kn", -5], "kn"),
     (["--radii", "/nonexistent/r.txt", "--phi", 0.5, "--strain", 1], "does not exist"),
     (["--init-config", "/nonexistent/c.dat", "--strain", 0], "does not exist"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--target-error", 0.05],
+     "needs --max-strain"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--max-strain", 3], "--target-error"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--target-error", 5,
+      "--max-strain", 3], "--target-error"),
 ])
 def test_bad_options_give_one_line(tmp_path, capsys, args, message):
     out = tmp_path / "r.nc"
@@ -145,6 +150,18 @@ def test_bad_options_give_one_line(tmp_path, capsys, args, message):
     assert err[-1].startswith("polysusp: error:") and message in err[-1]
     assert "Traceback" not in "\n".join(err)
     assert not out.exists()
+
+
+def test_target_error_run(tmp_path, capsys):
+    """A reachable target ends the run at the first block boundary after --strain."""
+    out = tmp_path / "r.nc"
+    assert simulate("--mono", "--n", 30, "--phi", 0.4, "--strain", 0.2, "--transient", 0.1,
+                    "--target-error", 0.9, "--max-strain", 0.5, "--block-strain", 0.02,
+                    "--no-progress", "-o", out) == 0
+    assert "stopped at strain 0.2 (target_error)" in capsys.readouterr().err
+    with xr.open_dataset(out) as ds:
+        assert ds.attrs["stop_reason"] == "target_error" and ds.sizes["time"] == 21
+        assert 0 < ds.attrs["eta_r_rel_error"] <= 0.9
 
 
 def test_unwritable_output_fails_before_running(tmp_path, capsys):

@@ -41,7 +41,8 @@ def field_default(cls, name):
 
 
 MODEL = ["mu", "tc", "disp_max", "springs", "solver"]
-RUN = ["sample_interval", "checkpoint_every", "transient"]
+RUN = ["sample_interval", "checkpoint_every", "transient", "block_strain", "min_blocks",
+       "target_error", "max_strain"]
 
 
 @pytest.mark.parametrize("key", MODEL)

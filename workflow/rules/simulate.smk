@@ -14,7 +14,7 @@ rule simulate:
     """One LF-DEM run of the campaign (polysusp simulate); resumes from its checkpoint."""
     input:
         unpack(CAMPAIGN.radius_input),
-        src=package_sources("sim", "psd", "errors", "cli"),
+        src=package_sources("sim", "psd", "errors", "cli", "analysis/timeavg"),
     output:
         ensure("results/runs/case~{case}/phi~{phi}/seed~{seed}.nc", non_empty=True),
     log:
@@ -36,6 +36,7 @@ rule simulate:
         " --seed {wildcards.seed} --strain {params.run[strain]}"
         " --transient {params.run[transient]} --sample-interval {params.run[sample_interval]}"
         " --snapshots {params.run[snapshots]} --threads {threads} {params.run[model_args]}"
+        " {params.run[stop_args]}"
         " --checkpoint-every {params.run[checkpoint_every]} --resume --keep-checkpoint"
         " -o {output} >> {log} 2>&1"
 

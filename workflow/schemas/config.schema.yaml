@@ -113,7 +113,7 @@ properties:
     description: >-
       Settings shared by every run of the campaign (polysusp simulate options) and the cost
       model for scheduler requests (polysusp.analysis.campaign). A campaign group may override
-      n_particles, strain, transient and seeds.
+      n_particles, strain, transient, seeds, target_error and max_strain.
     type: object
     default: {}
     additionalProperties: false
@@ -170,6 +170,21 @@ properties:
         type: integer
         minimum: 2
         default: 4
+      target_error:
+        description: >-
+          Precision-targeted runs (polysusp simulate --target-error): stop a run once the
+          batch-means relative standard error of its mean eta_r (block_strain, min_blocks) is
+          at most this, checked at block boundaries after strain, which becomes the least run
+          length; null runs every job for exactly strain.
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: null
+      max_strain:
+        description: Longest a precision-targeted run may go [strain]; required with target_error.
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
       model:
         description: >-
           Contact and integration parameters passed to polysusp simulate (docs/model.md).
@@ -342,6 +357,15 @@ properties:
               type: array
               items: {type: integer, minimum: 0}
               minItems: 1
+            target_error:
+              description: Precision target of this group (default simulation.target_error).
+              type: [number, "null"]
+              exclusiveMinimum: 0
+              exclusiveMaximum: 1
+            max_strain:
+              description: Strain cap of this group's targeted runs (default simulation.max_strain).
+              type: [number, "null"]
+              exclusiveMinimum: 0
       particle_stress:
         description: Runs feeding particle_stress.nc (polydisperse cases and their equivalents).
         type: object

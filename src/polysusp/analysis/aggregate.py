@@ -23,7 +23,8 @@ from ..files import read_netcdf, write_netcdf
 from ..psd.moments import moments, solid_volume
 from ..sim.structure import LAYERED
 from . import pairdist
-from .timeavg import ERROR_METHOD, autocorrelation_strain, blocks, pooled_stats
+from .timeavg import (BLOCK_STRAIN, ERROR_METHOD, MIN_BLOCKS, autocorrelation_strain, blocks,
+                      pooled_stats)
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
 PARTS = ("", "_hyd", "_con")
@@ -154,8 +155,8 @@ def _var(data, dims, name, units, long_name):
 def build_rheology(
     run_files: list[str],
     tier: str = "unknown",
-    block_strain: float = 1.0,
-    min_blocks: int = 4,
+    block_strain: float = BLOCK_STRAIN,
+    min_blocks: int = MIN_BLOCKS,
     transient: float | None = None,
     cases: list[str] | None = None,
     phis: list[float] | None = None,

@@ -12,7 +12,10 @@ fractions ``phi`` at which to run them::
         - {name: poly, normal: {alpha: [0.1, 0.2]}, equivalent: true, phi: [0.56, 0.6]}
         - {name: finite_size, normal: {alpha: [0.2]}, phi: [0.6], n_particles: 2000}
 
-A group may override ``n_particles``, ``strain``, ``transient`` and ``seeds``. The union of all
+A group may override ``n_particles``, ``strain``, ``transient``, ``seeds``, ``target_error``
+and ``max_strain``. With ``target_error`` a job is precision-targeted (``polysusp simulate
+--target-error``): ``strain`` is its least length, ``max_strain`` its cap (and what the
+scheduler is asked for). The union of all
 groups, deduplicated, is the job list; each job is one run file
 ``results/runs/case~{case}/phi~{phi:.2f}/seed~{seed}.nc``. Case names are
 :class:`polysusp.case.Case` (``mono``, ``bi_d2_z0.65``, ``eqbi_normal_a0.20``, ...), with a
@@ -30,6 +33,7 @@ import numpy as np
 
 from ..case import CASE_PATTERN, POLY_FAMILIES, Case  # noqa: F401 (CASE_PATTERN: rules)
 from ..errors import UserError
+from .timeavg import BLOCK_STRAIN, MIN_BLOCKS
 
 #: Defaults of the config keys read here, for configs that did not pass the workflow's schema
 #: validation (``polysusp campaign``, unit tests); validation fills in the same values from
@@ -46,8 +50,10 @@ SIMULATION_DEFAULTS = {
     "snapshots": 2,
     "threads": 1,
     "checkpoint_every": 300.0,
-    "block_strain": 1.0,
-    "min_blocks": 4,
+    "block_strain": BLOCK_STRAIN,
+    "min_blocks": MIN_BLOCKS,
+    "target_error": None,
+    "max_strain": None,
     "cost": {
         "overhead_s": 10.0,
         "seconds_per_particle_step": 2.0e-5,
@@ -83,6 +89,13 @@ class Job:
     strain: float
     transient: float
     group: str
+    target_error: float | None = None
+    max_strain: float | None = None
+
+    @property
+    def strain_cap(self) -> float:
+        """Longest the run may go [strain] (what its resources are sized for)."""
+        return self.strain if self.target_error is None else float(self.max_strain)
 
     @property
     def phi_str(self) -> str:
@@ -155,6 +168,16 @@ def model_args(model: dict) -> str:
     return " ".join(out)
 
 
+def stop_args(job: Job, sim: dict) -> str:
+    """Options of ``polysusp simulate`` for the job's error estimate (the aggregation's block
+    settings, so that the run file's ``eta_r_rel_error`` is the aggregation's per-run value)
+    and, for a precision-targeted job, its target and cap."""
+    out = f"--block-strain {sim['block_strain']} --min-blocks {sim['min_blocks']}"
+    if job.target_error is not None:
+        out += f" --target-error {job.target_error} --max-strain {job.max_strain}"
+    return out
+
+
 def _group_cases(name: str, group: dict, n: int, default_n: int) -> list[str]:
     cases: list[Case] = []
     if group.get("mono"):
@@ -201,6 +224,18 @@ def expand_campaign(config: dict) -> list[Job]:
         seeds = group.get("seeds", sim["seeds"])
         if transient >= strain:
             raise UserError(f"campaign group {gname!r}: transient {transient} >= strain {strain}")
+        target, cap = group.get("target_error", sim["target_error"]), group.get(
+            "max_strain", sim["max_strain"])
+        if target is not None:
+            if not 0 < float(target) < 1:
+                raise UserError(f"campaign group {gname!r}: target_error {target} is a relative "
+                                "error in (0, 1), e.g. 0.05")
+            if cap is None or float(cap) < strain:
+                raise UserError(f"campaign group {gname!r}: target_error needs max_strain >= "
+                                f"strain {strain} (got {cap})")
+            target, cap = float(target), float(cap)
+        else:
+            cap = None  # max_strain only caps precision-targeted runs
         phis = group.get("phi") or []
         if not phis:
             raise UserError(f"campaign group {gname!r} has no phi values")
@@ -208,20 +243,25 @@ def expand_campaign(config: dict) -> list[Job]:
             for phi in phis:
                 format_phi(phi)
                 for seed in seeds:
-                    job = Job(case, round(float(phi), 2), int(seed), n, strain, transient, gname)
+                    job = Job(case, round(float(phi), 2), int(seed), n, strain, transient, gname,
+                              target, cap)
                     key = (case, job.phi_str, int(seed))
                     old = jobs.get(key)
                     if old is None:
                         jobs[key] = job
-                    elif (old.strain, old.transient, old.n_particles) != (strain, transient, n):
+                    elif _run_settings(old) != _run_settings(job):
                         raise UserError(
                             f"run {case} phi={job.phi_str} seed={seed} is requested by groups "
-                            f"{old.group!r} and {gname!r} with different strain/transient; "
-                            "make them agree"
+                            f"{old.group!r} and {gname!r} with different strain/transient/"
+                            "target_error/max_strain; make them agree"
                         )
     out = _raise_small_boxes([jobs[k] for k in sorted(jobs)], default_n)
     _check_feasible(out, config.get("psd") or {})
     return out
+
+
+def _run_settings(job: Job) -> tuple:
+    return (job.strain, job.transient, job.n_particles, job.target_error, job.max_strain)
 
 
 #: the engine refuses boxes shorter than this many (inflated) largest radii
@@ -322,16 +362,21 @@ def psd_cases(jobs: list[Job]) -> dict[str, int]:
     return {j.case: j.n_particles for j in jobs if Case.parse(j.case).from_psd}
 
 
+def run_seconds(n_particles: int, strain: float, cost: dict) -> float:
+    """Modelled CPU seconds of one run, ``overhead_s + N * strain * steps_per_strain *
+    seconds_per_particle_step`` (constants from ``simulation.cost``, measured with the
+    simulator; no safety factor)."""
+    return cost["overhead_s"] + (
+        n_particles * strain * cost["steps_per_strain"] * cost["seconds_per_particle_step"])
+
+
 def estimate_resources(n_particles: int, strain: float, cost: dict, threads: int = 1) -> dict:
     """Scheduler requests for one run: ``runtime`` [minutes] and ``mem_mb`` [MB].
 
-    runtime = safety * (overhead_s + N * strain * steps_per_strain * seconds_per_particle_step)
-    / threads**0.5 (threads help sublinearly), rounded up to whole minutes, at least 2.
-    The cost constants come from ``simulation.cost`` (measured with the simulator).
+    runtime = safety * :func:`run_seconds` / threads**0.5 (threads help sublinearly), rounded
+    up to whole minutes, at least 2.
     """
-    secs = cost["overhead_s"] + (
-        n_particles * strain * cost["steps_per_strain"] * cost["seconds_per_particle_step"]
-    )
+    secs = run_seconds(n_particles, strain, cost)
     runtime = max(2, math.ceil(cost["safety"] * secs / max(1, threads) ** 0.5 / 60.0))
     mem = math.ceil(cost["mem_base_mb"] + cost["mem_per_particle_mb"] * n_particles)
     return {"runtime": int(runtime), "mem_mb": int(mem)}
@@ -404,12 +449,14 @@ class CampaignRules:
             "snapshots": self.sim["snapshots"],
             "checkpoint_every": self.sim["checkpoint_every"],
             "model_args": model_args(self.sim["model"]),
+            "stop_args": stop_args(j, self.sim),
         }
 
     def resources(self, wildcards, attempt: int = 1) -> dict:
         """``runtime`` [min] and ``mem_mb`` of the job, scaled by the attempt number."""
         j = self.job(wildcards)
-        res = estimate_resources(j.n_particles, j.strain, self.sim["cost"], self.sim["threads"])
+        res = estimate_resources(j.n_particles, j.strain_cap, self.sim["cost"],
+                                 self.sim["threads"])
         return {k: v * int(attempt) for k, v in res.items()}
 
     def dataset_files(self, dataset: str):

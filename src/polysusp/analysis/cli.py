@@ -43,19 +43,24 @@ def _campaign(args) -> int:
     jobs = cp.expand_campaign(cfg)
     sim = cp.simulation_settings(cfg)
     cost = sim["cost"]
-    secs = [cost["overhead_s"] + j.n_particles * j.strain * cost["steps_per_strain"]
-            * cost["seconds_per_particle_step"] for j in jobs]
+    secs = [cp.run_seconds(j.n_particles, j.strain_cap, cost) for j in jobs]
     fams = Counter(cp.Case.parse(c).family for c in cp.cases_of(jobs))
     print(f"tier {cfg.get('tier', '?')}: {len(jobs)} runs, {len(cp.cases_of(jobs))} cases "
           f"({', '.join(f'{n} {f}' for f, n in sorted(fams.items()))})")
     print(f"N {sorted({j.n_particles for j in jobs})}, strain {sorted({j.strain for j in jobs})},"
           f" seeds {sorted({j.seed for j in jobs})}, phi {sorted({j.phi for j in jobs})}")
+    targeted = [j for j in jobs if j.target_error is not None]
+    if targeted:
+        print(f"{len(targeted)} runs precision-targeted (target_error "
+              f"{sorted({j.target_error for j in targeted})}, up to max_strain "
+              f"{sorted({j.max_strain for j in targeted})}): costed at their cap")
     core_h = sum(secs) / 3600.0
     print(f"estimated cost: {core_h:.2f} core-hours, {core_h / args.cores:.2f} h on "
           f"{args.cores} cores (cost model simulation.cost, no safety factor)")
     if args.list:
         for j, s in zip(jobs, secs):
-            print(f"{j.path}\tN={j.n_particles}\tstrain={j.strain:g}\t~{s / 60:.1f} min")
+            cap = f"-{j.max_strain:g}" if j.target_error is not None else ""
+            print(f"{j.path}\tN={j.n_particles}\tstrain={j.strain:g}{cap}\t~{s / 60:.1f} min")
     return 0
 
 

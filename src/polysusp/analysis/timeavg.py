@@ -28,6 +28,11 @@ ERROR_METHOD = (
     "~block_strain strain (>= min_blocks blocks); block means of all seeds pooled; "
     "value = mean of all post-transient samples, err = std(block means, ddof=1)/sqrt(n_blocks)"
 )
+#: default block length [strain] and least number of blocks of :func:`blocks` (the
+#: campaign's ``simulation.block_strain`` / ``min_blocks`` and ``polysusp simulate
+#: --target-error`` start from these)
+BLOCK_STRAIN = 1.0
+MIN_BLOCKS = 4
 
 
 @dataclass(frozen=True)
@@ -48,8 +53,8 @@ def blocks(
     values: np.ndarray,
     strain: np.ndarray,
     transient: float,
-    block_strain: float = 1.0,
-    min_blocks: int = 4,
+    block_strain: float = BLOCK_STRAIN,
+    min_blocks: int = MIN_BLOCKS,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Block means and block sizes (samples) of ``values`` after ``transient`` [strain]."""
     values = np.asarray(values, dtype=float)
@@ -93,8 +98,8 @@ def block_average(
     values: np.ndarray,
     strain: np.ndarray,
     transient: float,
-    block_strain: float = 1.0,
-    min_blocks: int = 4,
+    block_strain: float = BLOCK_STRAIN,
+    min_blocks: int = MIN_BLOCKS,
 ) -> BlockStats:
     """Mean and batch-means standard error of one run's series after the transient."""
     means, sizes = blocks(values, strain, transient, block_strain, min_blocks)

@@ -67,6 +67,17 @@ def register(subparsers) -> None:
                      help="strain discarded from the per-particle and pair averages and used for "
                           f"kn tuning; must be < --strain (default {DEFAULT_TRANSIENT:g}, or half "
                           f"the run if --strain <= {DEFAULT_TRANSIENT:g})")
+    run.add_argument("--target-error", type=float, metavar="REL",
+                     help="stop once the batch-means relative standard error of the mean eta_r "
+                          "is <= REL (e.g. 0.05), checked at block boundaries after --strain, "
+                          "which becomes the least run length; needs --max-strain")
+    run.add_argument("--max-strain", type=float, metavar="S",
+                     help="with --target-error: the longest the run may go [strain]")
+    run.add_argument("--block-strain", type=float, default=field_default(RunSpec, "block_strain"),
+                     help="block length [strain] of the batch-means error estimate "
+                          "(%(default)s)")
+    run.add_argument("--min-blocks", type=int, default=field_default(RunSpec, "min_blocks"),
+                     help="fewest blocks of that estimate (%(default)s)")
     run.add_argument("--sample-interval", type=float,
                      default=field_default(RunSpec, "sample_interval"),
                      help="strain between samples (%(default)s)")
@@ -218,7 +229,8 @@ def build_spec(args):
                    transient=transient, sample_interval=args.sample_interval, x=x, box=box,
                    snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,
                    write_config=args.write_config, metadata=meta, tune_kn=tune,
-                   strain0=strain0)
+                   strain0=strain0, target_error=args.target_error, max_strain=args.max_strain,
+                   block_strain=args.block_strain, min_blocks=args.min_blocks)
 
 
 def main(args: argparse.Namespace) -> int:

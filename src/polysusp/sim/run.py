@@ -11,6 +11,17 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
   gives the instantaneous stress of the initial configuration (docs/model.md §11.4).
 * With ``tune_kn`` the contact stiffness is raised during the transient only
   (:mod:`.stiffness`), so the averaged part of the run has one fixed kn (series ``kn``).
+* With ``target_error`` the run is precision-targeted: ``strain`` is then its least length and
+  ``max_strain`` its cap. At every block boundary after ``strain`` (every ``block_strain`` of
+  averaged samples) the batch-means relative standard error of eta_r after the transient
+  (:func:`polysusp.analysis.timeavg.block_average` with ``block_strain``, ``min_blocks``, the
+  same estimate the aggregation makes) is computed; the run ends at the first boundary where it
+  is <= ``target_error``, else at ``max_strain``. The run file records ``stop_reason``
+  (``strain``, ``target_error`` or ``max_strain``), ``eta_r_rel_error`` (that estimate at the
+  end, for every run) and the run's actual ``run_strain``. Snapshots not yet reached are
+  dropped and the final configuration is stored as the last one. The stopping rule looks at
+  the data only at block boundaries, but stopping at the first low estimate still favours
+  runs whose error estimate fluctuated low (docs/simulator.md, "Precision-targeted runs").
 * Samples at nominal strain >= ``transient`` enter the time-averaged per-particle stresslets and
   the pair histograms (:mod:`.pairhist`); with ``strain = 0`` the single sample is used.
 * Every ``checkpoint_every`` seconds of wall time (and on SIGTERM, e.g. a cluster wall-time
@@ -44,6 +55,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..analysis.timeavg import BLOCK_STRAIN, MIN_BLOCKS, block_average
 from ..errors import SimulationError, UserError
 from ..psd.moments import solid_volume
 from .checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
@@ -77,6 +89,10 @@ class RunSpec:
     below ``overlap_target``; kn is fixed after the transient (time series ``kn``);
     strain0: accumulated strain of the given configuration (its Lees-Edwards offset is
     ``strain0 * Ly mod Lx``); the run's strains (samples, transient) count from it.
+    target_error: relative standard error of the mean eta_r at which a run may stop (None: a
+    fixed-length run of ``strain``); max_strain: its cap (required with target_error);
+    block_strain [strain] and min_blocks: the batch-means settings of that error estimate
+    (:mod:`polysusp.analysis.timeavg`), also used for ``eta_r_rel_error`` of every run.
     """
 
     a: np.ndarray
@@ -97,6 +113,10 @@ class RunSpec:
     tune_kn: bool = False
     overlap_target: float = OVERLAP_TARGET
     strain0: float = 0.0
+    target_error: float | None = None
+    max_strain: float | None = None
+    block_strain: float = BLOCK_STRAIN
+    min_blocks: int = MIN_BLOCKS
 
     def __post_init__(self):
         a = np.ascontiguousarray(self.a, dtype=np.float64)
@@ -114,10 +134,12 @@ class RunSpec:
         if self.strain > 0 and not self.transient < self.strain:
             raise UserError(f"--transient {self.transient:g} must be shorter than --strain "
                             f"{self.strain:g}; lower it or run longer.")
-        n = self.strain / self.sample_interval
-        if self.strain > 0 and abs(n - round(n)) > 1e-6 * max(1.0, n):
-            raise UserError(f"--strain {self.strain:g} must be a multiple of --sample-interval "
-                            f"{self.sample_interval:g}.")
+        for name, value in (("--strain", self.strain), ("--max-strain", self.max_strain)):
+            n = (value or 0.0) / self.sample_interval
+            if abs(n - round(n)) > 1e-6 * max(1.0, n):
+                raise UserError(f"{name} {value:g} must be a multiple of --sample-interval "
+                                f"{self.sample_interval:g}.")
+        self._check_stopping()
         if self.x is None:
             if not (0.0 < self.phi < 0.74):
                 raise UserError(f"--phi must lie in (0, 0.74) (got {self.phi}).")
@@ -136,14 +158,50 @@ class RunSpec:
         if not self.checkpoint_every > 0:
             raise UserError(f"--checkpoint-every must be > 0 seconds (got {self.checkpoint_every}).")
 
+    def _check_stopping(self):
+        """UserError for an inconsistent precision target (before any step is taken)."""
+        if not (math.isfinite(self.block_strain) and self.block_strain > 0):
+            raise UserError(f"--block-strain must be > 0 (got {self.block_strain}).")
+        if int(self.min_blocks) != self.min_blocks or self.min_blocks < 2:
+            raise UserError(f"--min-blocks must be an integer >= 2 (got {self.min_blocks}).")
+        if self.target_error is None:
+            if self.max_strain is not None:
+                raise UserError("--max-strain caps a precision-targeted run; give --target-error "
+                                "too, or use --strain alone for a fixed length.")
+            return
+        if not (math.isfinite(self.target_error) and 0 < self.target_error < 1):
+            raise UserError(f"--target-error is a relative error in (0, 1), e.g. 0.05 "
+                            f"(got {self.target_error}).")
+        if self.strain <= 0:
+            raise UserError("--target-error needs --strain > 0 (the least run length).")
+        if self.max_strain is None:
+            raise UserError("--target-error needs --max-strain (the longest the run may go).")
+        if not (math.isfinite(self.max_strain) and self.max_strain >= self.strain):
+            raise UserError(f"--max-strain {self.max_strain:g} must be at least --strain "
+                            f"{self.strain:g} (the least run length).")
+        m = self.block_strain / self.sample_interval
+        if abs(m - round(m)) > 1e-6 * max(1.0, m):
+            raise UserError(f"--block-strain {self.block_strain:g} must be a multiple of "
+                            f"--sample-interval {self.sample_interval:g}.")
+
     @property
     def n_particles(self) -> int:
         return int(self.a.size)
 
     @property
+    def strain_cap(self) -> float:
+        """Longest the run may go [strain]: ``max_strain`` if precision-targeted, else
+        ``strain``."""
+        return float(self.strain if self.target_error is None else self.max_strain)
+
+    @property
     def n_intervals(self) -> int:
-        """Number of sample intervals (samples = n_intervals + 1)."""
-        return round(self.strain / self.sample_interval)
+        """Number of sample intervals up to :attr:`strain_cap` (samples = n_intervals + 1)."""
+        return round(self.strain_cap / self.sample_interval)
+
+    @property
+    def samples_per_block(self) -> int:
+        return round(self.block_strain / self.sample_interval)
 
     @property
     def effective_transient(self) -> float:
@@ -151,8 +209,8 @@ class RunSpec:
         return 0.0 if self.strain == 0 else float(self.transient)
 
     def nominal_strain(self, k: int) -> float:
-        """Run strain of sample ``k`` (exactly ``strain`` for the last one)."""
-        return float(self.strain) if k == self.n_intervals else k * float(self.sample_interval)
+        """Run strain of sample ``k`` (exactly :attr:`strain_cap` for the last one)."""
+        return self.strain_cap if k == self.n_intervals else k * float(self.sample_interval)
 
     def snapshot_indices(self) -> list[int]:
         """Sample indices of the stored snapshots (evenly spaced, the last at the end)."""
@@ -172,6 +230,11 @@ class RunSpec:
             "initial_strain": float(self.strain0),
             "kn_tuned": bool(self.tune_kn),
             "overlap_target": float(self.overlap_target) if self.tune_kn else math.nan,
+            "target_error": math.nan if self.target_error is None else float(self.target_error),
+            "max_strain": math.nan if self.max_strain is None else float(self.max_strain),
+            "min_strain": float(self.strain) if self.target_error is not None else math.nan,
+            "error_block_strain": float(self.block_strain),
+            "error_min_blocks": int(self.min_blocks),
         }
         d.update(self.param_attrs())
         d.update({k: v for k, v in self.metadata.items()})
@@ -190,6 +253,9 @@ class RunSpec:
                        float(self.sample_interval), int(self.snapshots), self.pair_r_max,
                        float(self.pair_bin), bool(self.tune_kn),
                        float(self.overlap_target), float(self.strain0))).encode())
+        if self.target_error is not None:  # fixed-length runs keep their fingerprints
+            h.update(repr((float(self.target_error), float(self.max_strain),
+                           float(self.block_strain), int(self.min_blocks))).encode())
         return h.hexdigest()
 
 
@@ -210,6 +276,7 @@ class _Accumulators:
         self.snap_strain = np.full(len(self.snap_idx), np.nan)
         self.pair = PairHistogram.for_radii(spec.a, box, r_max=spec.pair_r_max,
                                             bin_width=spec.pair_bin)
+        self.stop_reason: str | None = None
         self.tuner = None
         if spec.tune_kn and spec.effective_transient > 0:
             self.tuner = StiffnessTuner(transient=spec.effective_transient,
@@ -220,7 +287,7 @@ class _Accumulators:
             "series": dict(self.series), "strain": self.strain, "k_next": int(self.k_next),
             "last_dt": float(self.last_dt), "s_hyd": self.s_hyd, "s_con": self.s_con,
             "n_avg": int(self.n_avg), "snap_x": self.snap_x, "snap_strain": self.snap_strain,
-            "pair": self.pair.get_state(),
+            "pair": self.pair.get_state(), "stop_reason": self.stop_reason or "",
         }
         if self.tuner is not None:
             d["tuner"] = self.tuner.state().as_dict()
@@ -239,6 +306,7 @@ class _Accumulators:
         self.snap_x = np.array(d["snap_x"], dtype=np.float64).reshape(self.snap_x.shape)
         self.snap_strain = np.array(d["snap_strain"], dtype=np.float64).reshape(self.snap_strain.shape)
         self.pair.set_state(d["pair"])
+        self.stop_reason = str(d.get("stop_reason", "")) or None
         if self.tuner is not None:
             self.tuner.restore(TunerState.from_dict(d["tuner"]))
 
@@ -285,6 +353,30 @@ def _take_sample(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
         if new is not None and new != kn:
             engine.set_stiffness(new, float(engine.params.kt) * new / kn)
     return smp
+
+
+def eta_rel_error(spec: RunSpec, acc: _Accumulators) -> float:
+    """Batch-means relative standard error of the mean eta_r after the transient, from the
+    samples taken so far (NaN if fewer than two blocks' worth: not estimable)."""
+    k = acc.k_next
+    if acc.n_avg < 4:
+        return math.nan
+    stats = block_average(acc.series["eta_r"][:k], acc.strain[:k], spec.effective_transient,
+                          spec.block_strain, spec.min_blocks)
+    return stats.err / abs(stats.mean) if stats.mean != 0 else math.nan
+
+
+def _stop_reason(spec: RunSpec, acc: _Accumulators) -> str | None:
+    """Why the run ends after the sample just taken (None: it goes on); see the module doc."""
+    k = acc.k_next - 1
+    if (spec.target_error is not None
+            and spec.nominal_strain(k) >= spec.strain - 1e-9 * spec.sample_interval
+            and (acc.n_avg - 1) % spec.samples_per_block == 0  # transient + whole blocks
+            and eta_rel_error(spec, acc) <= spec.target_error):
+        return "target_error"
+    if k >= spec.n_intervals:
+        return "strain" if spec.target_error is None else "max_strain"
+    return None
 
 
 class _TermFlag:
@@ -391,9 +483,8 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                             threads=threads)
         acc = _Accumulators(spec, box)
 
-    n_last = spec.n_intervals
     tol = 1e-9 * spec.sample_interval
-    bar = Progress(spec.strain, start_strain=float(engine.strain) - spec.strain0, enabled=progress,
+    bar = Progress(spec.strain_cap, start_strain=float(engine.strain) - spec.strain0, enabled=progress,
                    stream=stream)
     eta_now = acc.series["eta_r"][acc.k_next - 1] if acc.k_next > 0 else math.nan
     last_ckpt = time.monotonic()
@@ -401,11 +492,12 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     steps_start = int(engine.n_steps)
     try:
         with _TermFlag() as term:
-            while acc.k_next <= n_last:
+            while acc.stop_reason is None and acc.k_next <= spec.n_intervals:
                 target = spec.strain0 + spec.nominal_strain(acc.k_next)
                 room = target - float(engine.strain)
                 if room <= tol:
                     eta_now = _take_sample(spec, engine, acc).eta_r
+                    acc.stop_reason = _stop_reason(spec, acc)
                 else:
                     try:
                         dt = float(engine.step(room))
@@ -438,6 +530,11 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     if wall > 0 and spec.strain > 0:
         print(f"simulate: {steps} steps in {wall:.1f} s ({steps / wall:.1f} steps/s)",
               file=stream, flush=True)
+    if spec.target_error is not None:
+        err = eta_rel_error(spec, acc)
+        print(f"simulate: stopped at strain {spec.nominal_strain(acc.k_next - 1):g} "
+              f"({acc.stop_reason}): eta_r relative error {err:.3g}, target "
+              f"{spec.target_error:g}", file=stream, flush=True)
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
     ds = _dataset(spec, engine, acc)
@@ -447,6 +544,20 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     if ckpt.exists() and not keep_checkpoint:
         ckpt.unlink()
     return out_path
+
+
+def _truncated(spec: RunSpec, acc: _Accumulators, engine: SimEngine):
+    """(strain, series, snapshot_x, snapshot_strain) of the samples taken: a run that stopped
+    at its precision target keeps the snapshots it reached and stores its final configuration
+    (that of its last sample) as the last one."""
+    k = acc.k_next
+    series = {name: v[:k] for name, v in acc.series.items()}
+    taken = [j for j, idx in enumerate(acc.snap_idx) if idx < k]
+    snap_x, snap_strain = acc.snap_x[taken], acc.snap_strain[taken]
+    if acc.snap_idx and (k - 1) not in acc.snap_idx:
+        snap_x = np.concatenate([snap_x, np.asarray(engine.x, dtype=np.float64)[None]])
+        snap_strain = np.append(snap_strain, acc.strain[k - 1])
+    return acc.strain[:k], series, snap_x, snap_strain
 
 
 def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
@@ -461,9 +572,13 @@ def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
     attrs.update({"box_lx": box[0], "box_ly": box[1], "box_lz": box[2],
                   "phi_actual": float(solid_volume(spec.a) / np.prod(box)),
                   "n_averaged_samples": int(acc.n_avg), "n_steps_total": int(engine.n_steps),
-                  "kn_final": float(engine.params.kn), "kt_final": float(engine.params.kt)})
+                  "kn_final": float(engine.params.kn), "kt_final": float(engine.params.kt),
+                  "run_strain": spec.nominal_strain(acc.k_next - 1),
+                  "stop_reason": acc.stop_reason or "strain",
+                  "eta_r_rel_error": eta_rel_error(spec, acc)})
+    strain, series, snap_x, snap_strain = _truncated(spec, acc, engine)
     return build_run_dataset(
-        strain=acc.strain, series=acc.series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
+        strain=strain, series=series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
         n_avg=acc.n_avg, pair=acc.pair.result() if acc.pair.n_frames else None,
-        snapshot_x=acc.snap_x, snapshot_strain=acc.snap_strain, attrs=attrs,
+        snapshot_x=snap_x, snapshot_strain=snap_strain, attrs=attrs,
     )
