@@ -521,7 +521,7 @@ def test_target_error_run_is_the_fixed_run_of_the_length_it_stops_at(tmp_path):
 
 
 def test_unreached_target_stops_at_max_strain(tmp_path):
-    spec = fake_spec(strain=0.2, max_strain=0.4, target_error=1e-6, block_strain=0.05)
+    spec = fake_spec(strain=0.3, max_strain=0.4, target_error=1e-6, block_strain=0.05)
     with xr.open_dataset(run(spec, tmp_path / "t.nc")) as ds:
         assert ds.attrs["stop_reason"] == "max_strain" and ds.attrs["run_strain"] == 0.4
         assert ds.sizes["time"] == 41
@@ -530,7 +530,7 @@ def test_unreached_target_stops_at_max_strain(tmp_path):
 
 
 def test_target_error_run_resumes_bit_identical(tmp_path):
-    kw = dict(strain=0.2, max_strain=0.6, target_error=0.02, block_strain=0.05)
+    kw = dict(strain=0.3, max_strain=0.6, target_error=0.02, block_strain=0.05)
     ref = run(fake_spec(**kw), tmp_path / "ref.nc")
     out = tmp_path / "r.nc"
     with pytest.raises(Crash):
@@ -539,8 +539,8 @@ def test_target_error_run_resumes_bit_identical(tmp_path):
     with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
         assert r.identical(o)
     # a fixed-length run's checkpoint is not a targeted run's (and vice versa)
-    assert fake_spec(**kw).fingerprint() != fake_spec(strain=0.2).fingerprint()
-    assert fake_spec(strain=0.2, block_strain=0.05).fingerprint() == fake_spec(strain=0.2).fingerprint()
+    assert fake_spec(**kw).fingerprint() != fake_spec(strain=0.3).fingerprint()
+    assert fake_spec(strain=0.3, block_strain=0.05).fingerprint() == fake_spec(strain=0.3).fingerprint()
 
 
 @pytest.mark.parametrize("kw, message", [
@@ -553,7 +553,53 @@ def test_target_error_run_resumes_bit_identical(tmp_path):
     (dict(target_error=0.05, max_strain=1.0, block_strain=0.015), "--block-strain 0.015"),
     (dict(block_strain=0.0), "--block-strain must be > 0"),
     (dict(min_blocks=1), "--min-blocks"),
+    (dict(target_error=0.05, max_strain=1.0, block_strain=0.1), r"too short.*\(0\.5\)"),
 ])
 def test_target_error_spec_validation(kw, message):
     with pytest.raises(UserError, match=message):
         fake_spec(**kw)
+
+
+def _ar1(rng, n, rho, rel_sigma):
+    """A stationary AR(1) series of mean 1 and standard deviation rel_sigma."""
+    e = rng.normal(size=n) * rel_sigma * np.sqrt(1 - rho**2)
+    x = np.empty(n)
+    x[0] = rng.normal() * rel_sigma
+    for i in range(1, n):
+        x[i] = rho * x[i - 1] + e[i]
+    return 1.0 + x
+
+
+@pytest.mark.parametrize("least, overshoot", [(2.0, 1.6), (4.0, 1.35)])
+def test_stopping_rule_on_correlated_noise(least, overshoot):
+    """On AR(1) series (correlation time tau = 0.1 strain, fluctuation 25 %, so that the 5 %
+    target needs T_5 = 2 tau 0.25^2 / 0.05^2 = 5 strain; blocks of 0.5 = 5 tau) the rule
+    stops near T_5, and the actual rms error of the mean at the stop exceeds the target by
+    at most ``overshoot``: stopping when a noisy estimate first dips below the target
+    favours runs whose estimate is low (measured on two random streams: 1.31x and 1.43x with
+    --strain at 4 blocks, 1.02x and 1.19x at 8 blocks; docs/simulator.md,
+    "Precision-targeted runs")."""
+    from polysusp.sim.run import stop_reason
+
+    dt, tau = 0.01, 0.1
+    rho = (2 * tau / dt - 1) / (2 * tau / dt + 1)  # tau_int = dt (1 + rho) / (2 (1 - rho))
+    spec = RunSpec(a=np.ones(2), phi=0.3, strain=least, params=FakeParams(), x=np.zeros((2, 3)),
+                   box=(5.0, 5.0, 5.0), transient=0.0, target_error=0.05, max_strain=20.0,
+                   block_strain=0.5)
+    n = spec.n_intervals + 1
+    strain = np.arange(n) * dt
+    rng = np.random.default_rng(1)
+    stops, errors = [], []
+    for _ in range(200):
+        eta = _ar1(rng, n, rho, 0.25)
+        for k in range(n):  # the driver asks after every sample
+            why = stop_reason(spec, eta[: k + 1], strain[: k + 1])
+            if why:
+                break
+        assert why == "target_error"
+        assert k >= round(least / dt) and k % 50 == 0  # a block boundary, not before --strain
+        stops.append(strain[k])
+        errors.append(eta[: k + 1].mean() - 1.0)
+    rms = float(np.sqrt(np.mean(np.square(errors))))
+    assert 0.05 < rms < overshoot * 0.05
+    assert 3.0 < np.mean(stops) < 9.0

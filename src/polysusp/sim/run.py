@@ -183,6 +183,11 @@ class RunSpec:
         if abs(m - round(m)) > 1e-6 * max(1.0, m):
             raise UserError(f"--block-strain {self.block_strain:g} must be a multiple of "
                             f"--sample-interval {self.sample_interval:g}.")
+        least = self.transient + self.min_blocks * self.block_strain
+        if self.strain < least - 1e-9 * self.sample_interval:
+            raise UserError(f"--strain {self.strain:g} is too short to judge a precision target: "
+                            f"use at least the transient plus {self.min_blocks} blocks of "
+                            f"{self.block_strain:g} ({least:g}).")
 
     @property
     def n_particles(self) -> int:
@@ -282,6 +287,10 @@ class _Accumulators:
             self.tuner = StiffnessTuner(transient=spec.effective_transient,
                                         target=spec.overlap_target)
 
+    def taken(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """(series ``name``, run strain) of the samples taken so far."""
+        return self.series[name][: self.k_next], self.strain[: self.k_next]
+
     def get_state(self) -> dict:
         d = {
             "series": dict(self.series), "strain": self.strain, "k_next": int(self.k_next),
@@ -355,24 +364,29 @@ def _take_sample(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
     return smp
 
 
-def eta_rel_error(spec: RunSpec, acc: _Accumulators) -> float:
+def _n_averaged(spec: RunSpec, strain: np.ndarray) -> int:
+    return int(np.count_nonzero(strain >= spec.effective_transient - 1e-9 * spec.sample_interval))
+
+
+def eta_rel_error(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> float:
     """Batch-means relative standard error of the mean eta_r after the transient, from the
-    samples taken so far (NaN if fewer than two blocks' worth: not estimable)."""
-    k = acc.k_next
-    if acc.n_avg < 4:
+    samples ``eta_r`` taken so far at run strains ``strain`` (NaN with fewer than 4 averaged
+    samples: not estimable)."""
+    if _n_averaged(spec, strain) < 4:
         return math.nan
-    stats = block_average(acc.series["eta_r"][:k], acc.strain[:k], spec.effective_transient,
-                          spec.block_strain, spec.min_blocks)
+    stats = block_average(eta_r, strain, spec.effective_transient, spec.block_strain,
+                          spec.min_blocks)
     return stats.err / abs(stats.mean) if stats.mean != 0 else math.nan
 
 
-def _stop_reason(spec: RunSpec, acc: _Accumulators) -> str | None:
-    """Why the run ends after the sample just taken (None: it goes on); see the module doc."""
-    k = acc.k_next - 1
+def stop_reason(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> str | None:
+    """Why the run ends after its samples ``eta_r`` at ``strain`` (the last one just taken),
+    or None if it goes on; the rule of the module docstring."""
+    k = len(strain) - 1
     if (spec.target_error is not None
             and spec.nominal_strain(k) >= spec.strain - 1e-9 * spec.sample_interval
-            and (acc.n_avg - 1) % spec.samples_per_block == 0  # transient + whole blocks
-            and eta_rel_error(spec, acc) <= spec.target_error):
+            and (_n_averaged(spec, strain) - 1) % spec.samples_per_block == 0  # whole blocks
+            and eta_rel_error(spec, eta_r, strain) <= spec.target_error):
         return "target_error"
     if k >= spec.n_intervals:
         return "strain" if spec.target_error is None else "max_strain"
@@ -497,7 +511,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                 room = target - float(engine.strain)
                 if room <= tol:
                     eta_now = _take_sample(spec, engine, acc).eta_r
-                    acc.stop_reason = _stop_reason(spec, acc)
+                    acc.stop_reason = stop_reason(spec, *acc.taken("eta_r"))
                 else:
                     try:
                         dt = float(engine.step(room))
@@ -531,7 +545,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
         print(f"simulate: {steps} steps in {wall:.1f} s ({steps / wall:.1f} steps/s)",
               file=stream, flush=True)
     if spec.target_error is not None:
-        err = eta_rel_error(spec, acc)
+        err = eta_rel_error(spec, *acc.taken("eta_r"))
         print(f"simulate: stopped at strain {spec.nominal_strain(acc.k_next - 1):g} "
               f"({acc.stop_reason}): eta_r relative error {err:.3g}, target "
               f"{spec.target_error:g}", file=stream, flush=True)
@@ -575,7 +589,7 @@ def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
                   "kn_final": float(engine.params.kn), "kt_final": float(engine.params.kt),
                   "run_strain": spec.nominal_strain(acc.k_next - 1),
                   "stop_reason": acc.stop_reason or "strain",
-                  "eta_r_rel_error": eta_rel_error(spec, acc)})
+                  "eta_r_rel_error": eta_rel_error(spec, *acc.taken("eta_r"))})
     strain, series, snap_x, snap_strain = _truncated(spec, acc, engine)
     return build_run_dataset(
         strain=strain, series=series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
