@@ -4,6 +4,7 @@ Usage:
     python benchmarks/bench_precision.py [--baseline 8325d2a] [--cases mono500,bi3_500,logn1000]
         [--transient 0.5] [--measure 0.5] [--rounds 1] [--workdir DIR] [--keep]
         [--new-args "--springs implicit --solver dilu --disp-max 0.002"]
+        [--check-target mono500 --check-max-strain 14]
 
 For every case, one initial configuration is made (``sim.initial.random_configuration`` of the
 working tree, its CPU cost reported) and written in LF_DEM format; then the baseline and the
@@ -23,6 +24,11 @@ the mean is 5 %; and the CPU to get there, C_5 = C_transient + CPU/strain * T_5,
 C_transient is the CPU per strain of the measured transient times the CLI's default transient
 (2 strain). tau and sigma/mean are pooled over both revisions (the physics is the same; the
 pooled value is less noisy), so the C_5 ratio is the ratio users pay for one precision.
+
+``--check-target CASE`` then checks the estimate once: the working tree runs that case from
+the same start with the CLI's defaults and ``--strain 6 --target-error 0.05 --max-strain
+S`` (transient 2, then at least four 1-strain blocks), and the strain and CPU it took to stop
+are printed beside the estimate (T_5 + 2, C_5).
 
 Cases: mono500 (N = 500), bi3_500 (delta = 3, zeta = 0.65, N = 500), logn1000 (log-normal
 alpha = 0.3, N = 1000, radii from ``polysusp psd sample``), all at phi = 0.6.
@@ -129,6 +135,26 @@ def run_child(conf: Path, pythonpath: Path, transient: float, measure: float, ou
     return rec
 
 
+def run_to_target(conf: Path, pythonpath: Path, out: Path, max_strain: float,
+                  extra: tuple[str, ...] = ()) -> dict:
+    """A run taken to the 5 % target (CLI defaults otherwise): its CPU, strain, stop reason
+    and achieved error."""
+    import xarray as xr
+
+    env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
+               OMP_NUM_THREADS="1")
+    least = CLI_TRANSIENT + 4.0
+    cmd = [sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())",
+           "simulate", "--init-config", str(conf), "--strain", f"{least:g}", "--target-error",
+           f"{TARGET:g}", "--max-strain", f"{max(max_strain, least):g}", "--no-progress",
+           "-o", str(out), *extra]
+    cpu = child_cpu(cmd, env)
+    with xr.open_dataset(out) as ds:
+        return {"cpu": cpu, "run_strain": float(ds.attrs["run_strain"]),
+                "stop_reason": str(ds.attrs["stop_reason"]),
+                "eta_r_rel_error": float(ds.attrs["eta_r_rel_error"])}
+
+
 def warm_cache(pythonpath: Path, work: Path) -> None:
     """One tiny run so that numba compiles (or loads its cache) before anything is timed."""
     env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1")
@@ -202,11 +228,18 @@ def main():
                          "e.g. \"--springs implicit --solver dilu --disp-max 0.002\"")
     ap.add_argument("--starts", help="directory with <case>.conf LF_DEM start files to use "
                                      "instead of new random configurations (saves their cost)")
+    ap.add_argument("--check-target", metavar="CASE",
+                    help="afterwards take the working tree's run of CASE (one of --cases) to "
+                         "the 5 %% target and compare with the estimate")
+    ap.add_argument("--check-max-strain", type=float, default=14.0,
+                    help="strain cap of that run (%(default)s)")
     args = ap.parse_args()
     cases = args.cases.split(",")
     bad = [c for c in cases if c not in CASES]
     if bad:
         sys.exit(f"bench_precision: unknown case(s) {bad}; choose from {list(CASES)}")
+    if args.check_target and args.check_target not in cases:
+        sys.exit(f"bench_precision: --check-target {args.check_target} is not in --cases")
     work = Path(args.workdir) if args.workdir else Path(tempfile.mkdtemp(prefix="bench_prec_"))
     work.mkdir(parents=True, exist_ok=True)
     new_src = REPO / "src"
@@ -278,6 +311,15 @@ def main():
         print(f"  pooled tau {tau:.3f} strain, sigma/mean {rel_sigma:.3f}; ratio new/base: "
               f"CPU per strain {summary['ratio_cpu_per_strain']:.3f}, "
               f"CPU to 5 % {summary['ratio_cpu5']:.3f}", flush=True)
+        if name == args.check_target:
+            chk = run_to_target(conf, new_src, work / f"{name}_target.nc",
+                                args.check_max_strain, new_args)
+            est = summary["new"]
+            results[name]["check_target"] = chk
+            print(f"  taken to the target: stopped at strain {chk['run_strain']:g} "
+                  f"({chk['stop_reason']}, eta_r error {100 * chk['eta_r_rel_error']:.1f} %) "
+                  f"after {chk['cpu']:.0f} CPU s; estimated: strain "
+                  f"{CLI_TRANSIENT + est['t5']:.1f}, {est['cpu5']:.0f} CPU s", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
     if not args.workdir:
