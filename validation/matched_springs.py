@@ -3,7 +3,8 @@
 Baseline (the ``ModelParams`` defaults, LF_DEM's scheme): springs explicit in the
 predictor-corrector, block-Jacobi CG, disp_max = 1e-3. Variants: ``implicit_2e-3`` (springs
 of sticking contacts linearly implicit, D-ILU preconditioned CG, disp_max = 2e-3) and
-``implicit_1e-3`` (the same at the baseline's step bound). All start from
+``implicit_1e-3`` (the same at the baseline's step bound), ``midpoint_2e-3`` (the springs
+implicit over half the step bound, ``--springs midpoint``). All start from
 the same random configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt
 = kn/2) and mu = 0.2. For each case and variant the script pools the block means (blocks of
 ``--block`` strain after ``--transient``) of all seeds and prints eta_r, N1, N2, Pi as mean +-
@@ -41,6 +42,7 @@ VARIANTS = {
     "baseline": {},
     "implicit_2e-3": dict(springs="implicit", solver="dilu", disp_max=2e-3),
     "implicit_1e-3": dict(springs="implicit", solver="dilu", disp_max=1e-3),
+    "midpoint_2e-3": dict(springs="midpoint", solver="dilu", disp_max=2e-3),
 }
 
 

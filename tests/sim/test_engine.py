@@ -173,11 +173,16 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
     assert np.array_equal(e.state.xi, e2.state.xi)
 
 
-def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps():
+@pytest.mark.parametrize("springs", ["implicit", "midpoint"])
+def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps(springs):
     """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs with
     D-ILU at disp_max 2e-3 track LF_DEM's explicit predictor-corrector (the default) at
-    disp_max 1e-3 (mean eta_r over strain 0.02-0.06 within 1 %; measured 0.26 %) with at most
-    60 % of its steps."""
+    disp_max 1e-3 (mean eta_r over strain 0.02-0.06 within 1 %; measured -0.26 % implicit,
+    -0.57 % midpoint) with at most 60 % of its steps (45 against 93)."""
+    from polysusp.sim.engine import IMPLICIT_FRACTION
+    from polysusp.sim.params import SPRINGS
+
+    assert tuple(IMPLICIT_FRACTION) == SPRINGS
     from polysusp.sim.initial import random_configuration
 
     a = np.ones(60)
@@ -193,6 +198,7 @@ def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps():
         return np.mean(eta), e.n_steps
 
     ref, n_ref = run()
-    new, n_new = run(springs="implicit", solver="dilu", disp_max=2e-3)
+    new, n_new = run(springs=springs, solver="dilu", disp_max=2e-3)
+    print(f"{springs}: {new / ref - 1:+.2%}, steps {n_new} vs {n_ref}")
     assert new == pytest.approx(ref, rel=0.01)
     assert n_new < 0.6 * n_ref

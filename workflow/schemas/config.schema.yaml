@@ -217,9 +217,10 @@ properties:
           springs:
             description: >-
               Tangential springs of sticking contacts: explicit in the predictor-corrector as
-              in LF_DEM, or linearly implicit (experimental; docs/simulator.md).
+              in LF_DEM, or linearly implicit over the step bound or half of it
+              (experimental; docs/simulator.md).
             type: string
-            enum: [explicit, implicit]
+            enum: [explicit, implicit, midpoint]
             default: explicit
           solver:
             description: Linear solver of the resistance problem.

@@ -31,6 +31,10 @@ from .stress import particle_stresslets
 from .threads import use_threads
 
 SIX_PI = 6.0 * math.pi
+#: ModelParams.springs -> the fraction of the step bound over which the sticking springs are
+#: implicit (the h_spring of resistance.assemble): 0 explicit (LF_DEM), 1 at the end of the
+#: step, 1/2 at its middle (issue 11, docs/simulator.md "Dense runs")
+IMPLICIT_FRACTION = {"explicit": 0.0, "implicit": 1.0, "midpoint": 0.5}
 
 
 @dataclass
@@ -387,7 +391,7 @@ class Engine:
         pb = self.pairs
         # the implicit springs need the step before the solve: the bound from the last
         # corrector's sliding speed (the step taken below is never longer)
-        h = self._step_bound(st.vslip_max, max_dt) if p.springs == "implicit" else 0.0
+        h = IMPLICIT_FRACTION[p.springs] * self._step_bound(st.vslip_max, max_dt)
         Vm, Wm = self._solve(h_spring=h)
         dt = self._step_bound(max(float(np.sqrt((Vm**2).sum(axis=1)).max()), st.vslip_max),
                               max_dt)

@@ -14,7 +14,7 @@ from ..errors import UserError
 LUBRICATION_MODELS = ("tangential", "normal")
 ROT_STRESSLETS = ("lfdem", "jeffrey")
 SOLVERS = ("pcg", "dilu", "direct")
-SPRINGS = ("explicit", "implicit")
+SPRINGS = ("explicit", "implicit", "midpoint")
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,9 @@ class ModelParams:
         keeps); "implicit" (experimental): the springs of sticking contacts linearly implicit
         (kt abar times the step bound enters R_FU in both stages), stable at disp_max 2e-3
         and 4e-3, but at phi = 0.6 its eta_r is 6-12 % below the explicit scheme's
-        (docs/simulator.md, issue 11), so not the default.
+        (docs/simulator.md, issue 11), so not the default; "midpoint" (experimental): the
+        same with half the step bound (the springs implicit at the middle of the step), which
+        halves that extra damping.
     solver_tol: relative residual for "pcg" in the time steps.
     sample_tol: relative residual for the solve behind each stress sample (tight, so that a
         sampled stress does not depend on the stepping tolerance; samples are rare).
