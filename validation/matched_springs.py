@@ -84,7 +84,7 @@ def summarise(runs: list[dict], cases, variants, transient: float, block: float)
             cpu = sum(r["cpu"] for r in rs) / sum(r["rows"][-1][0] for r in rs)
             steps = sum(r["steps"] for r in rs) / sum(r["rows"][-1][0] for r in rs)
             print(f"{case} {variant:14s} seeds {sorted(r['seed'] for r in rs)} kn={rs[0]['kn']:.0f} "
-                  + "  ".join(f"{f}={m:.1f}+-{e:.1f}" for f, m, e in zip(FIELDS, mean, err))
+                  + "  ".join(f"{f}={m:.4g}+-{e:.2g}" for f, m, e in zip(FIELDS, mean, err))
                   + f"  steps/strain={steps:.0f}  cpu_s/strain={cpu:.1f}", flush=True)
         if variants[0] not in stats:
             continue
