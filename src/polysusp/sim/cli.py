@@ -106,9 +106,9 @@ def register(subparsers) -> None:
     mod.add_argument("--springs", choices=SPRINGS, default=field_default(ModelParams, "springs"),
                      help="tangential springs of sticking contacts: explicit in the "
                           "predictor-corrector as in LF_DEM, or linearly implicit over the "
-                          "step or half of it (experimental, stable at --disp-max 0.002; "
-                          "implicit gives eta_r 6-12 %% low at phi 0.6, midpoint less: "
-                          "docs/simulator.md) (%(default)s)")
+                          "step or half of it (experimental: stable at --disp-max 0.002, about "
+                          "half the CPU, rheology within the 5.6 %% resolution of matched runs "
+                          "at phi 0.6; docs/simulator.md) (%(default)s)")
     mod.add_argument("--sd-coeff", type=float, default=field_default(ModelParams, "sd_coeff"),
                      help="one-body Stokes drag factor (%(default)s)")
     mod.add_argument("--lubrication", choices=LUBRICATION_MODELS,

@@ -39,10 +39,10 @@ class ModelParams:
         predictor-corrector (stable only for dt below ~2 R_t / (kt abar), which disp_max 1e-3
         keeps); "implicit" (experimental): the springs of sticking contacts linearly implicit
         (kt abar times the step bound enters R_FU in both stages), stable at disp_max 2e-3
-        and 4e-3, but at phi = 0.6 its eta_r is 6-12 % below the explicit scheme's
-        (docs/simulator.md, issue 11), so not the default; "midpoint" (experimental): the
-        same with half the step bound (the springs implicit at the middle of the step), which
-        halves that extra damping.
+        and 4e-3, about half the CPU; "midpoint" (experimental): the same with half the step
+        bound (the springs implicit at the middle of the step). Matched runs at phi = 0.58
+        and 0.6 agree with the explicit scheme within two sigma, but at phi = 0.6 that sigma is
+        5.6 % (docs/simulator.md, issue 11), so neither is the default.
     solver_tol: relative residual for "pcg" in the time steps.
     sample_tol: relative residual for the solve behind each stress sample (tight, so that a
         sampled stress does not depend on the stepping tolerance; samples are rare).
