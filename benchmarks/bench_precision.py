@@ -30,6 +30,12 @@ the same start with the CLI's defaults and ``--strain 6 --target-error 0.05 --ma
 S`` (transient 2, then at least four 1-strain blocks), and the strain and CPU it took to stop
 are printed beside the estimate (T_5 + 2, C_5).
 
+Caveat (docs/simulator.md, "Precision-targeted runs"): at phi = 0.6 the fluctuations that
+set the precision are about a strain long, so the tau and sigma of a window that fits this
+script's budget underestimate T_5 by up to two orders of magnitude (mono500: T_5 = 0.55 from
+strain 0.4-0.8, about 78 from a 3.8-strain run). C_5 is then a lower bound. The C_5 ratio
+equals the CPU-per-strain ratio when the physics and the transient are the same.
+
 Cases: mono500 (N = 500), bi3_500 (delta = 3, zeta = 0.65, N = 500), logn1000 (log-normal
 alpha = 0.3, N = 1000, radii from ``polysusp psd sample``), all at phi = 0.6.
 """
