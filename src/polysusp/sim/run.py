@@ -42,6 +42,7 @@ Units: lengths in a_ref, time = strain, stresses in eta0 gammadot (docs/design.m
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import math
 import signal
@@ -134,11 +135,9 @@ class RunSpec:
         if self.strain > 0 and not self.transient < self.strain:
             raise UserError(f"--transient {self.transient:g} must be shorter than --strain "
                             f"{self.strain:g}; lower it or run longer.")
-        for name, value in (("--strain", self.strain), ("--max-strain", self.max_strain)):
-            n = (value or 0.0) / self.sample_interval
-            if abs(n - round(n)) > 1e-6 * max(1.0, n):
-                raise UserError(f"{name} {value:g} must be a multiple of --sample-interval "
-                                f"{self.sample_interval:g}.")
+        self._check_multiple("--strain", self.strain)
+        if self.max_strain is not None:
+            self._check_multiple("--max-strain", self.max_strain)
         self._check_stopping()
         if self.x is None:
             if not (0.0 < self.phi < 0.74):
@@ -157,6 +156,13 @@ class RunSpec:
             raise UserError(f"the overlap target must be > 0 (got {self.overlap_target}).")
         if not self.checkpoint_every > 0:
             raise UserError(f"--checkpoint-every must be > 0 seconds (got {self.checkpoint_every}).")
+
+    def _check_multiple(self, name: str, value: float):
+        """UserError unless ``value`` is a whole number of sample intervals."""
+        n = value / self.sample_interval
+        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+            raise UserError(f"{name} {value:g} must be a multiple of --sample-interval "
+                            f"{self.sample_interval:g}.")
 
     def _check_stopping(self):
         """UserError for an inconsistent precision target (before any step is taken)."""
@@ -179,10 +185,7 @@ class RunSpec:
         if not (math.isfinite(self.max_strain) and self.max_strain >= self.strain):
             raise UserError(f"--max-strain {self.max_strain:g} must be at least --strain "
                             f"{self.strain:g} (the least run length).")
-        m = self.block_strain / self.sample_interval
-        if abs(m - round(m)) > 1e-6 * max(1.0, m):
-            raise UserError(f"--block-strain {self.block_strain:g} must be a multiple of "
-                            f"--sample-interval {self.sample_interval:g}.")
+        self._check_multiple("--block-strain", self.block_strain)
         least = self.transient + self.min_blocks * self.block_strain
         if self.strain < least - 1e-9 * self.sample_interval:
             raise UserError(f"--strain {self.strain:g} is too short to judge a precision target: "
@@ -207,6 +210,18 @@ class RunSpec:
     @property
     def samples_per_block(self) -> int:
         return round(self.block_strain / self.sample_interval)
+
+    def is_averaged(self, k: int) -> bool:
+        """Whether sample ``k`` lies after the transient (enters the averages)."""
+        return self.nominal_strain(k) >= self.effective_transient - 1e-9 * self.sample_interval
+
+    @functools.cached_property
+    def first_averaged(self) -> int:
+        """Index of the first sample after the transient (the averaged samples follow it)."""
+        k = max(0, math.floor(self.effective_transient / self.sample_interval) - 1)
+        while not self.is_averaged(k):
+            k += 1
+        return k
 
     @property
     def effective_transient(self) -> float:
@@ -345,7 +360,7 @@ def _take_sample(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
         raise SimulationError(f"non-finite stress (eta_r = {acc.series['eta_r'][k]}) at strain "
                               f"{engine.strain:.6g}, step {engine.n_steps}; lower --disp-max or "
                               f"raise --kn.")
-    averaged = spec.nominal_strain(k) >= spec.effective_transient - 1e-9 * spec.sample_interval
+    averaged = spec.is_averaged(k)
     if averaged:
         acc.s_hyd += np.asarray(smp.S_hyd, dtype=np.float64)
         acc.s_con += np.asarray(smp.S_con, dtype=np.float64)
@@ -364,15 +379,16 @@ def _take_sample(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
     return smp
 
 
-def _n_averaged(spec: RunSpec, strain: np.ndarray) -> int:
-    return int(np.count_nonzero(strain >= spec.effective_transient - 1e-9 * spec.sample_interval))
+def _n_averaged(spec: RunSpec, n_samples: int) -> int:
+    """Averaged samples among the first ``n_samples`` (a suffix: those after the transient)."""
+    return max(0, n_samples - spec.first_averaged)
 
 
 def eta_rel_error(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> float:
     """Batch-means relative standard error of the mean eta_r after the transient, from the
     samples ``eta_r`` taken so far at run strains ``strain`` (NaN with fewer than 4 averaged
     samples: not estimable)."""
-    if _n_averaged(spec, strain) < 4:
+    if _n_averaged(spec, len(strain)) < 4:
         return math.nan
     stats = block_average(eta_r, strain, spec.effective_transient, spec.block_strain,
                           spec.min_blocks)
@@ -385,7 +401,7 @@ def stop_reason(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> str | N
     k = len(strain) - 1
     if (spec.target_error is not None
             and spec.nominal_strain(k) >= spec.strain - 1e-9 * spec.sample_interval
-            and (_n_averaged(spec, strain) - 1) % spec.samples_per_block == 0  # whole blocks
+            and (_n_averaged(spec, len(strain)) - 1) % spec.samples_per_block == 0  # blocks
             and eta_rel_error(spec, eta_r, strain) <= spec.target_error):
         return "target_error"
     if k >= spec.n_intervals:
@@ -544,14 +560,14 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     if wall > 0 and spec.strain > 0:
         print(f"simulate: {steps} steps in {wall:.1f} s ({steps / wall:.1f} steps/s)",
               file=stream, flush=True)
+    err = eta_rel_error(spec, *acc.taken("eta_r"))
     if spec.target_error is not None:
-        err = eta_rel_error(spec, *acc.taken("eta_r"))
         print(f"simulate: stopped at strain {spec.nominal_strain(acc.k_next - 1):g} "
               f"({acc.stop_reason}): eta_r relative error {err:.3g}, target "
               f"{spec.target_error:g}", file=stream, flush=True)
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
-    ds = _dataset(spec, engine, acc)
+    ds = _dataset(spec, engine, acc, err)
     if keep_checkpoint and (payload is None or steps > 0):  # else the one on disk is final
         write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
     write_run_file(ds, out_path)
@@ -574,7 +590,7 @@ def _truncated(spec: RunSpec, acc: _Accumulators, engine: SimEngine):
     return acc.strain[:k], series, snap_x, snap_strain
 
 
-def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
+def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators, eta_r_rel_error: float):
     n_avg = max(acc.n_avg, 1)
     s_hyd = tensor_components(acc.s_hyd * (SIX_PI / n_avg))
     s_con = tensor_components(acc.s_con * (SIX_PI / n_avg))
@@ -589,7 +605,7 @@ def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators):
                   "kn_final": float(engine.params.kn), "kt_final": float(engine.params.kt),
                   "run_strain": spec.nominal_strain(acc.k_next - 1),
                   "stop_reason": acc.stop_reason or "strain",
-                  "eta_r_rel_error": eta_rel_error(spec, *acc.taken("eta_r"))})
+                  "eta_r_rel_error": eta_r_rel_error})
     strain, series, snap_x, snap_strain = _truncated(spec, acc, engine)
     return build_run_dataset(
         strain=strain, series=series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
