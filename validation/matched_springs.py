@@ -1,10 +1,13 @@
 """Matched runs: implicit tangential springs against LF_DEM's explicit scheme (issue 11).
 
-Baseline (the ``ModelParams`` defaults, LF_DEM's scheme): springs explicit in the
-predictor-corrector, block-Jacobi CG, disp_max = 1e-3. Variants: ``implicit_2e-3`` (springs
+Baseline (LF_DEM's scheme, the engine's defaults up to 8325d2a): springs explicit in the
+predictor-corrector, block-Jacobi CG at tolerance 1e-6, disp_max = 1e-3. Variants: ``implicit_2e-3`` (springs
 of sticking contacts linearly implicit, D-ILU preconditioned CG, disp_max = 2e-3) and
 ``implicit_1e-3`` (the same at the baseline's step bound), ``midpoint_2e-3`` (the springs
-implicit over half the step bound, ``--springs midpoint``). All start from
+implicit over half the step bound, ``--springs midpoint``), all at tolerance 1e-6;
+``implicit_2e-3_pcg_3e-4``: the engine's defaults since issue 11 (implicit springs,
+block-Jacobi CG at tolerance 3e-4 with the warm-start reduction 0.03, disp_max = 2e-3).
+All start from
 the same random configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt
 = kn/2) and mu = 0.2. For each case and variant the script pools the block means (blocks of
 ``--block`` strain after ``--transient``) of all seeds and prints eta_r, N1, N2, Pi as mean +-
@@ -39,10 +42,16 @@ CASES = {  # name: (delta, zeta, phi); delta = 1 is monodisperse
     "bi2_0.58": (2.0, 0.65, 0.58),
 }
 VARIANTS = {
-    "baseline": {},
-    "implicit_2e-3": dict(springs="implicit", solver="dilu", disp_max=2e-3),
-    "implicit_1e-3": dict(springs="implicit", solver="dilu", disp_max=1e-3),
-    "midpoint_2e-3": dict(springs="midpoint", solver="dilu", disp_max=2e-3),
+    "baseline": dict(springs="explicit", solver="pcg", disp_max=1e-3, solver_tol=1e-6,
+                     solver_reduction=1.0),
+    "implicit_2e-3": dict(springs="implicit", solver="dilu", disp_max=2e-3,
+                          solver_tol=1e-6, solver_reduction=1.0),
+    "implicit_1e-3": dict(springs="implicit", solver="dilu", disp_max=1e-3,
+                          solver_tol=1e-6, solver_reduction=1.0),
+    "midpoint_2e-3": dict(springs="midpoint", solver="dilu", disp_max=2e-3,
+                          solver_tol=1e-6, solver_reduction=1.0),
+    "implicit_2e-3_pcg_3e-4": dict(springs="implicit", solver="pcg", disp_max=2e-3,
+                                   solver_tol=3e-4, solver_reduction=0.03),
 }
 
 

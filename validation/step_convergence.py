@@ -7,7 +7,10 @@ first 0.1 strain, steps and CPU seconds. On a trajectory this short, runs that a
 three digits follow the same path; a systematic shift means the step is too long.
 
 Usage: python validation/step_convergence.py [--n 250] [--phi 0.6] [--pre 0.5]
-       [--strain 0.4] [--settings explicit:5e-4,explicit:1e-3,explicit:2e-3,...]
+       [--strain 0.4] [--settings explicit:5e-4,explicit:1e-3,midpoint:2e-3:integrator=euler,...]
+A setting is springs:disp_max, then optional key=value ModelParams fields (solver,
+solver_tol, solver_reduction); implicit and midpoint springs use D-ILU unless solver= is
+given; the tolerance is 1e-6 and the reduction 1 unless given.
 """
 
 from __future__ import annotations
@@ -26,6 +29,19 @@ DEFAULT_SETTINGS = ("explicit:5e-4,explicit:1e-3,explicit:2e-3,explicit:4e-3,"
                     "implicit:1e-3,implicit:2e-3,implicit:4e-3,implicit:8e-3")
 
 
+def setting(springs: str, dmax: str, extra: list[str]) -> dict:
+    """ModelParams keywords of one ``springs:disp_max[:key=value...]`` item; implicit and
+    midpoint springs default to the D-ILU solver, all to tolerance 1e-6 without the warm-start
+    reduction (the engine's settings up to 8325d2a); values of numeric keys are floats."""
+    kw = dict(springs=springs, disp_max=float(dmax),
+              solver="pcg" if springs == "explicit" else "dilu", solver_tol=1e-6,
+              solver_reduction=1.0)
+    for item in extra:
+        key, value = item.split("=")
+        kw[key] = value if key in ("solver", "integrator") else float(value)
+    return kw
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=250)
@@ -39,16 +55,15 @@ def main():
     a = np.ones(args.n)
     x, box = random_configuration(a, args.phi, args.seed)
     base = dict(mu=0.2, kn=args.kn, kt=args.kn / 2)
-    pre = Engine(x, a, box, ModelParams(**base))
+    pre = Engine(x, a, box, ModelParams(**base, **setting("explicit", "1e-3", [])))
     while pre.strain < args.pre - 1e-12:
         pre.step(max_dt=args.pre - pre.strain)
     state = pre.get_state()
     print(f"N={args.n} phi={args.phi} kn={args.kn:g}: sheared {args.pre} strain "
           f"({pre.n_steps} steps); then {args.strain} strain per setting, mean after 0.1")
     for item in args.settings.split(","):
-        springs, dmax = item.split(":")
-        params = ModelParams(**base, springs=springs, disp_max=float(dmax),
-                             solver="dilu" if springs == "implicit" else "pcg")
+        springs, dmax, *extra = item.split(":")
+        params = ModelParams(**base, **setting(springs, dmax, extra))
         eng = Engine.from_state(state, params)
         s0, n0, t0 = eng.strain, eng.n_steps, time.process_time()
         rows = sampled_run(eng, s0 + args.strain, ("eta_r", "N2", "Pi", "max_overlap"))
@@ -56,7 +71,7 @@ def main():
         keep = rows[:, 0] >= s0 + 0.1 - 1e-9
         m = rows[keep, 1:].mean(axis=0)
         trace = " ".join(f"{v:.0f}" for v in rows[::4, 1])
-        print(f"{springs:8s} disp_max={float(dmax):.0e}: eta_r={m[0]:7.1f} N2={m[1]:7.1f} "
+        print(f"{item:40s}: eta_r={m[0]:7.1f} N2={m[1]:7.1f} "
               f"Pi={m[2]:7.1f} max_ov={rows[keep, 4].mean():.3f} "
               f"steps/strain={(eng.n_steps - n0) / args.strain:6.0f} "
               f"cpu_s/strain={cpu / args.strain:6.1f}  eta_r every 0.04: {trace}", flush=True)

@@ -118,13 +118,21 @@ MILESTONES_EQUAL = {m["strain"]: (m["dx"], m["dy"], m.get("gap"))
                     for m in REFERENCE["encounter"]["milestone"]}
 
 
+#: the engine's defaults (implicit springs, disp_max 2e-3, CG tolerance 3e-4 with the
+#: warm-start reduction) and LF_DEM's settings (explicit, 1e-3, tight solves)
+SCHEMES = {"defaults": {},
+           "lfdem": dict(springs="explicit", disp_max=1e-3, solver_tol=1e-6, solver_reduction=1.0)}
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
 @pytest.mark.parametrize("aB,dy_ref,contact", [(c["aB"], c["dy_final"], c["contact"])
                                                 for c in REFERENCE["encounter"]["case"]])
-def test_two_sphere_encounter_in_shear(aB, dy_ref, contact):
-    """docs/model.md §11.5: reversible equal pair, irreversible 1:4 pair (mu = 0)."""
+def test_two_sphere_encounter_in_shear(aB, dy_ref, contact, scheme):
+    """docs/model.md §11.5: reversible equal pair, irreversible 1:4 pair (mu = 0), with the
+    engine's defaults and with LF_DEM's settings (milestones printed for disp_max 1e-3)."""
     x = np.array([[16.0, 30.25, 30.0], [23.0 + aB, 29.75, 30.0]])
     e = Engine(x, np.array([1.0, aB]), (60, 60, 60),
-               ModelParams(mu=0.0, kn=1e4, kt=5e3, tc=1e-3, disp_max=1e-3))
+               ModelParams(mu=0.0, kn=1e4, kt=5e3, tc=1e-3, **SCHEMES[scheme]))
     touched = False
     stops = sorted(MILESTONES_EQUAL) + [25.0] if aB == 1.0 else [25.0]
     for stop in stops:
@@ -175,10 +183,11 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
 
 @pytest.mark.parametrize("springs", ["implicit", "midpoint"])
 def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps(springs):
-    """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs with
-    D-ILU at disp_max 2e-3 track LF_DEM's explicit predictor-corrector (the default) at
-    disp_max 1e-3 (mean eta_r over strain 0.02-0.06 within 1 %; measured -0.26 % implicit,
-    -0.57 % midpoint) with at most 60 % of its steps (45 against 93)."""
+    """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs at
+    the engine's defaults (disp_max 2e-3, CG tolerance 3e-4 with the warm-start reduction)
+    track LF_DEM's settings (explicit predictor-corrector, disp_max 1e-3, tight solves):
+    mean eta_r over strain 0.02-0.06 within 1 % (measured -0.26 % implicit, -0.57 % midpoint)
+    with at most 60 % of the steps (45 against 93)."""
     from polysusp.sim.engine import IMPLICIT_FRACTION
     from polysusp.sim.params import SPRINGS
 
@@ -197,8 +206,8 @@ def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps(springs):
                 eta.append(e.sample().eta_r)
         return np.mean(eta), e.n_steps
 
-    ref, n_ref = run()
-    new, n_new = run(springs=springs, solver="dilu", disp_max=2e-3)
+    ref, n_ref = run(**SCHEMES["lfdem"])
+    new, n_new = run(springs=springs)
     print(f"{springs}: {new / ref - 1:+.2%}, steps {n_new} vs {n_ref}")
     assert new == pytest.approx(ref, rel=0.01)
     assert n_new < 0.6 * n_ref

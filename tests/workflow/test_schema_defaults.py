@@ -40,7 +40,7 @@ def field_default(cls, name):
     return {f.name: f.default for f in dataclasses.fields(cls)}[name]
 
 
-MODEL = ["mu", "tc", "disp_max", "springs", "solver"]
+MODEL = ["mu", "tc", "disp_max", "springs", "solver", "solver_tol"]
 RUN = ["sample_interval", "checkpoint_every", "transient", "block_strain", "min_blocks",
        "target_error", "max_strain"]
 

@@ -213,20 +213,26 @@ properties:
             description: Largest non-affine displacement per step [mean radius].
             type: number
             exclusiveMinimum: 0
-            default: 0.001
+            default: 0.002
           springs:
             description: >-
-              Tangential springs of sticking contacts: explicit in the predictor-corrector as
-              in LF_DEM, or linearly implicit over the step bound or half of it
-              (experimental; docs/simulator.md).
+              Tangential springs of sticking contacts: linearly implicit over the step bound
+              (default), explicit in the predictor-corrector as in LF_DEM (use with disp_max
+              0.001 and solver_tol 1e-6), or implicit over half the step bound
+              (docs/simulator.md).
             type: string
             enum: [explicit, implicit, midpoint]
-            default: explicit
+            default: implicit
           solver:
             description: Linear solver of the resistance problem.
             type: string
             enum: [pcg, dilu, direct]
             default: pcg
+          solver_tol:
+            description: Relative residual of the CG solves in the time steps (LF_DEM's direct solver is exact; 1e-6 up to 8325d2a).
+            type: number
+            exclusiveMinimum: 0
+            default: 0.001
       cost:
         description: >-
           Cost model of one run, for scheduler requests: runtime = safety * (overhead_s +

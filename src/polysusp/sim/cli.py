@@ -104,11 +104,11 @@ def register(subparsers) -> None:
     mod.add_argument("--disp-max", type=float, default=field_default(ModelParams, "disp_max"),
                      help="largest non-affine displacement per step, in a_ref (%(default)s)")
     mod.add_argument("--springs", choices=SPRINGS, default=field_default(ModelParams, "springs"),
-                     help="tangential springs of sticking contacts: explicit in the "
-                          "predictor-corrector as in LF_DEM, or linearly implicit over the "
-                          "step or half of it (experimental: stable at --disp-max 0.002, about "
-                          "half the CPU, rheology within the 5.6 %% resolution of matched runs "
-                          "at phi 0.6; docs/simulator.md) (%(default)s)")
+                     help="tangential springs of sticking contacts: linearly implicit over "
+                          "the step bound (stable at --disp-max 0.002), explicit in the "
+                          "predictor-corrector as in LF_DEM (with --disp-max 0.001 --solver-tol "
+                          "1e-6), or implicit over half the step (docs/simulator.md) "
+                          "(%(default)s)")
     mod.add_argument("--sd-coeff", type=float, default=field_default(ModelParams, "sd_coeff"),
                      help="one-body Stokes drag factor (%(default)s)")
     mod.add_argument("--lubrication", choices=LUBRICATION_MODELS,
@@ -120,6 +120,10 @@ def register(subparsers) -> None:
     mod.add_argument("--solver", choices=SOLVERS, default=field_default(ModelParams, "solver"),
                      help="linear solver: block-Jacobi or D-ILU preconditioned CG, or sparse "
                           "LU (%(default)s)")
+    mod.add_argument("--solver-tol", type=float,
+                     default=field_default(ModelParams, "solver_tol"),
+                     help="relative residual of the CG solves in the time steps; stress "
+                          "samples are solved to 1e-10 (%(default)s)")
 
     out = p.add_argument_group("output and restarts")
     out.add_argument("-o", "--output", required=True, metavar="FILE.nc", help="run file to write")
@@ -225,7 +229,7 @@ def build_spec(args):
     params = ModelParams(mu=args.mu, kn=kn, kt=args.kt, tc=args.tc, disp_max=args.disp_max,
                          sd_coeff=args.sd_coeff, lubrication=args.lubrication,
                          rot_stresslet=args.rot_stresslet, solver=args.solver,
-                         springs=args.springs)
+                         springs=args.springs, solver_tol=args.solver_tol)
     return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
                    transient=transient, sample_interval=args.sample_interval, x=x, box=box,
                    snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,

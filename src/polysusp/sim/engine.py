@@ -339,11 +339,13 @@ class Engine:
                 if w.dilu is None:
                     w.dilu = _solver.DiluSolver(st.a.shape[0])
                 it, res, _ = w.dilu.solve(w.D, pb.C, st.pi, st.pj, pb.active, pb.n_active,
-                                          w.Dinv, w.b, st.Y, tol, p.solver_maxiter)
+                                          w.Dinv, w.b, st.Y, tol, p.solver_maxiter,
+                                          p.solver_reduction)
             else:
                 r, z, pp, q = w.work
                 it, res = _solver.pcg(w.D, pb.C, st.pi, st.pj, pb.active, pb.n_active, w.buf,
-                                      w.Dinv, w.b, st.Y, tol, p.solver_maxiter, r, z, pp, q)
+                                      w.Dinv, w.b, st.Y, tol, p.solver_maxiter, r, z, pp, q,
+                                      p.solver_reduction)
             if it < 0:
                 raise SimulationError(
                     f"conjugate gradients did not converge (relative residual {res:.2e} after "

@@ -28,22 +28,26 @@ class ModelParams:
     roughness: lubrication regularisation delta, in units of the pair's mean radius.
     lub_max_gap: lubrication cut-off xi_max in reduced gap (docs/model.md §3.2).
     sd_coeff: one-body Stokes drag factor (docs/model.md §3.8).
-    disp_max: largest non-affine (or sliding) displacement per step [a_ref] (docs/model.md §6.3).
+    disp_max: largest non-affine (or sliding) displacement per step [a_ref] (docs/model.md §6.3);
+        2e-3 with the implicit springs (LF_DEM's 1e-3 with its explicit scheme).
     lubrication: "tangential" (full model) or "normal" (squeeze only).
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
     solver: "pcg" (block-Jacobi preconditioned CG in numba), "dilu" (CG preconditioned by a
         block D-ILU factorisation, serial: a third to a half of the iterations, but dearer
         per iteration; it pays only with implicit springs, issue 11) or "direct" (sparse LU).
-    springs: "explicit": LF_DEM's scheme, the tangential springs explicit in the
-        predictor-corrector (stable only for dt below ~2 R_t / (kt abar), which disp_max 1e-3
-        keeps); "implicit" (experimental): the springs of sticking contacts linearly implicit
-        (kt abar times the step bound enters R_FU in both stages), stable at disp_max 2e-3
-        and 4e-3, about half the CPU; "midpoint" (experimental): the same with half the step
-        bound (the springs implicit at the middle of the step). Matched runs at phi = 0.58
-        and 0.6 agree with the explicit scheme within two sigma, but at phi = 0.6 that sigma is
-        5.6 % (docs/simulator.md, issue 11), so neither is the default.
-    solver_tol: relative residual for "pcg" in the time steps.
+    springs: "implicit" (default): the springs of sticking contacts linearly implicit (kt
+        abar times the step bound enters R_FU in both stages of the predictor-corrector),
+        stable and converged at disp_max 2e-3; "explicit": LF_DEM's scheme, stable only for
+        dt below ~2 R_t / (kt abar), which disp_max 1e-3 keeps; "midpoint": implicit over half
+        the step bound. Matched runs: docs/simulator.md, "Dense runs" (issue 11).
+    solver_tol: relative residual of the CG solves in the time steps (3e-4: at phi = 0.6 the
+        trajectory of 1e-6 to four digits over 0.4 strain, at a third of the iterations;
+        docs/simulator.md).
+    solver_reduction: each CG solve of a step also reduces the residual of its warm start
+        (the last solution) at least this much, down to 1e-10 (1 = off, the plain tolerance
+        of 8325d2a). Without it a loose tolerance lets the solution lag behind a slowly
+        changing system: the two-sphere encounters drift (docs/model.md §11.5).
     sample_tol: relative residual for the solve behind each stress sample (tight, so that a
         sampled stress does not depend on the stepping tolerance; samples are rare).
     max_overlap_abort: a run stops with SimulationError if some overlap/abar exceeds this.
@@ -56,13 +60,14 @@ class ModelParams:
     roughness: float = 1.0e-3
     lub_max_gap: float = 0.5
     sd_coeff: float = 1.0
-    disp_max: float = 1.0e-3
+    disp_max: float = 2.0e-3
     lubrication: str = "tangential"
     rot_stresslet: str = "lfdem"
     skin: float = 0.3
     solver: str = "pcg"
-    springs: str = "explicit"
-    solver_tol: float = 1.0e-6
+    springs: str = "implicit"
+    solver_tol: float = 3.0e-4
+    solver_reduction: float = 0.03
     sample_tol: float = 1.0e-10
     solver_maxiter: int = 20000
     max_overlap_abort: float = 0.3
@@ -87,6 +92,8 @@ class ModelParams:
             (self.solver in SOLVERS, f"solver must be one of {SOLVERS} (got {self.solver!r})"),
             (self.springs in SPRINGS, f"springs must be one of {SPRINGS} (got {self.springs!r})"),
             (self.solver_tol > 0, f"solver_tol must be > 0 (got {self.solver_tol})"),
+            (0 < self.solver_reduction <= 1,
+             f"solver_reduction must be in (0, 1] (got {self.solver_reduction})"),
             (self.sample_tol > 0, f"sample_tol must be > 0 (got {self.sample_tol})"),
         ]
         for ok, message in checks:

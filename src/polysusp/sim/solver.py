@@ -226,9 +226,26 @@ def _apply(D, C, pi, pj, active, n_active, y, out, buf):
         matvec(D, C, pi, pj, active, n_active, y, out)
 
 
+#: relative residual at which the warm-start reduction rule of the CG solvers stops asking
+#: for more (a solve to this residual counts as exact)
+RESIDUAL_FLOOR = 1e-10
+
+
 @njit(cache=True)
-def pcg(D, C, pi, pj, active, n_active, buf, Dinv, b, y, tol, maxiter, r, z, p, q):
+def _stopping_tol(tol, reduction, rnorm, bnorm):
+    """Relative residual a CG solve stops at: ``tol``, or ``reduction`` times the relative
+    residual of the initial guess if that is smaller (so that a warm start is always improved
+    and the solution does not lag behind a slowly changing system), but never below
+    min(tol, RESIDUAL_FLOOR). reduction = 1 is the plain rule ||r|| <= tol ||b||."""
+    return max(min(tol, reduction * rnorm / bnorm), min(tol, RESIDUAL_FLOOR))
+
+
+@njit(cache=True)
+def pcg(D, C, pi, pj, active, n_active, buf, Dinv, b, y, tol, maxiter, r, z, p, q,
+        reduction=1.0):
     """Block-Jacobi preconditioned CG; y holds the initial guess and receives the solution.
+
+    Stops at ||b - A y|| <= t ||b||, t = :func:`_stopping_tol` (tol, reduction).
 
     ``buf`` (T, N, 6): T > 1 runs the work on numba threads with fused kernels (four parallel
     regions per iteration); a (1, N, 6) buffer selects the serial kernels. Returns
@@ -244,6 +261,7 @@ def pcg(D, C, pi, pj, active, n_active, buf, Dinv, b, y, tol, maxiter, r, z, p, 
         for a in range(6):
             r[i, a] = b[i, a] - q[i, a]
     rnorm = math.sqrt(_dot(r, r))
+    tol = _stopping_tol(tol, reduction, rnorm, bnorm)
     if rnorm <= tol * bnorm:
         return 0, rnorm / bnorm
     if par:
@@ -506,11 +524,13 @@ def _times_FT(C, pi, pj, active, n_active, Dt, u, out):
 
 
 @njit(cache=True)
-def pcg_dilu(D, C, pi, pj, active, n_active, Dt, Dtinv, K, byj, b, y, tol, maxiter, work):
+def pcg_dilu(D, C, pi, pj, active, n_active, Dt, Dtinv, K, byj, b, y, tol, maxiter, work,
+             reduction=1.0):
     """D-ILU preconditioned CG (Eisenstat form, see above); y: initial guess in, solution out.
 
     Dt, Dtinv, byj from :func:`dilu_setup`; K (N, 6, 6) and work (7, N, 6) are scratch.
-    Stops when ||b - A y|| <= tol ||b|| (checked on the true residual). Returns
+    Stops when ||b - A y|| <= t ||b||, t = :func:`_stopping_tol` (tol, reduction) (checked on
+    the true residual). Returns
     (iterations, relative residual); iterations = -1 if not converged in maxiter."""
     N = D.shape[0]
     bnorm = math.sqrt(_dot(b, b))
@@ -532,6 +552,7 @@ def pcg_dilu(D, C, pi, pj, active, n_active, Dt, Dtinv, K, byj, b, y, tol, maxit
     # true residual r = F r'
     _times_F(C, pi, pj, byj, n_active, Dt, r_, w)
     rtrue = math.sqrt(_dot(w, w))
+    tol = _stopping_tol(tol, reduction, rtrue, bnorm)
     if rtrue <= tol * bnorm:
         return 0, rtrue / bnorm
     rp = math.sqrt(_dot(r_, r_))
@@ -580,14 +601,14 @@ class DiluSolver:
         self.byj = np.zeros(0, dtype=np.int64)
         self._buf = np.zeros((1, N, 6))
 
-    def solve(self, D, C, pi, pj, active, n_active, Dinv, b, y, tol, maxiter):
+    def solve(self, D, C, pi, pj, active, n_active, Dinv, b, y, tol, maxiter, reduction=1.0):
         if self.byj.size < n_active:
             self.byj = np.zeros(max(n_active, 2 * self.byj.size), dtype=np.int64)
         if dilu_setup(D, C, pi, pj, active, n_active, self.Dt, self.Dtinv, self.byj) < 0:
             it, res = pcg_dilu(D, C, pi, pj, active, n_active, self.Dt, self.Dtinv, self.K,
-                               self.byj, b, y, tol, maxiter, self.work)
+                               self.byj, b, y, tol, maxiter, self.work, reduction)
             return it, res, "dilu"
         w = self.work
         it, res = pcg(D, C, pi, pj, active, n_active, self._buf, Dinv, b, y, tol, maxiter,
-                      w[0], w[1], w[2], w[3])
+                      w[0], w[1], w[2], w[3], reduction)
         return it, res, "jacobi"
