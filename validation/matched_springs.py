@@ -5,8 +5,9 @@ predictor-corrector, block-Jacobi CG at tolerance 1e-6, disp_max = 1e-3. Variant
 of sticking contacts linearly implicit, D-ILU preconditioned CG, disp_max = 2e-3) and
 ``implicit_1e-3`` (the same at the baseline's step bound), ``midpoint_2e-3`` (the springs
 implicit over half the step bound, ``--springs midpoint``), all at tolerance 1e-6;
-``implicit_2e-3_pcg_3e-4``: the engine's defaults since issue 11 (implicit springs,
-block-Jacobi CG at tolerance 3e-4 with the warm-start reduction 0.03, disp_max = 2e-3).
+``implicit_2e-3_pcg_1e-3_c0.03``: the engine's defaults since issue 11 (implicit springs,
+block-Jacobi CG at tolerance 1e-3 with the warm-start reduction 0.03, disp_max = 2e-3);
+``implicit_2e-3_pcg_3e-4`` the same at tolerance 3e-4.
 All start from
 the same random configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt
 = kn/2) and mu = 0.2. For each case and variant the script pools the block means (blocks of
@@ -52,6 +53,8 @@ VARIANTS = {
                           solver_tol=1e-6, solver_reduction=1.0),
     "implicit_2e-3_pcg_3e-4": dict(springs="implicit", solver="pcg", disp_max=2e-3,
                                    solver_tol=3e-4, solver_reduction=0.03),
+    "implicit_2e-3_pcg_1e-3_c0.03": dict(springs="implicit", solver="pcg", disp_max=2e-3,
+                                         solver_tol=1e-3, solver_reduction=0.03),
 }
 
 

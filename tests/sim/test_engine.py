@@ -118,7 +118,7 @@ MILESTONES_EQUAL = {m["strain"]: (m["dx"], m["dy"], m.get("gap"))
                     for m in REFERENCE["encounter"]["milestone"]}
 
 
-#: the engine's defaults (implicit springs, disp_max 2e-3, CG tolerance 3e-4 with the
+#: the engine's defaults (implicit springs, disp_max 2e-3, CG tolerance 1e-3 with the
 #: warm-start reduction) and LF_DEM's settings (explicit, 1e-3, tight solves)
 SCHEMES = {"defaults": {},
            "lfdem": dict(springs="explicit", disp_max=1e-3, solver_tol=1e-6, solver_reduction=1.0)}
@@ -184,9 +184,9 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
 @pytest.mark.parametrize("springs", ["implicit", "midpoint"])
 def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps(springs):
     """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs at
-    the engine's defaults (disp_max 2e-3, CG tolerance 3e-4 with the warm-start reduction)
+    the engine's defaults (disp_max 2e-3, CG tolerance 1e-3 with the warm-start reduction)
     track LF_DEM's settings (explicit predictor-corrector, disp_max 1e-3, tight solves):
-    mean eta_r over strain 0.02-0.06 within 1 % (measured -0.26 % implicit, -0.57 % midpoint)
+    mean eta_r over strain 0.02-0.06 within 1 % (measured -0.28 % implicit, -0.58 % midpoint)
     with at most 60 % of the steps (45 against 93)."""
     from polysusp.sim.engine import IMPLICIT_FRACTION
     from polysusp.sim.params import SPRINGS

@@ -41,9 +41,9 @@ class ModelParams:
         stable and converged at disp_max 2e-3; "explicit": LF_DEM's scheme, stable only for
         dt below ~2 R_t / (kt abar), which disp_max 1e-3 keeps; "midpoint": implicit over half
         the step bound. Matched runs: docs/simulator.md, "Dense runs" (issue 11).
-    solver_tol: relative residual of the CG solves in the time steps (3e-4: at phi = 0.6 the
-        trajectory of 1e-6 to four digits over 0.4 strain, at a third of the iterations;
-        docs/simulator.md).
+    solver_tol: relative residual of the CG solves in the time steps (1e-3: at phi = 0.6 the
+        trajectory of 1e-6 to three or four digits over 0.4 strain, at a third of the
+        iterations; docs/simulator.md).
     solver_reduction: each CG solve of a step also reduces the residual of its warm start
         (the last solution) at least this much, down to 1e-10 (1 = off, the plain tolerance
         of 8325d2a). Without it a loose tolerance lets the solution lag behind a slowly
@@ -66,7 +66,7 @@ class ModelParams:
     skin: float = 0.3
     solver: str = "pcg"
     springs: str = "implicit"
-    solver_tol: float = 3.0e-4
+    solver_tol: float = 1.0e-3
     solver_reduction: float = 0.03
     sample_tol: float = 1.0e-10
     solver_maxiter: int = 20000
