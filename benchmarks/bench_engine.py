@@ -1,7 +1,7 @@
 """Engine speed: steps per strain unit, ms per step, CPU seconds per strain unit.
 
 Usage: python benchmarks/bench_engine.py [--cases ref500,bi2_500,ref1000] [--transient 0.3]
-       [--measure 0.2] [--solver pcg] [--tol 1e-8] [--threads 1]
+       [--measure 0.2] [--solver pcg] [--tol 1e-6] [--threads 1] [--springs explicit]
 Cases follow the reference table of issue 4 (LF_DEM, one core: 403, 291, 1286 CPU s/strain).
 Physical settings: tangential lubrication, roughness 1e-3, cutoff 0.5, mu 0.2, kn 2000,
 kt 1000, disp_max 1e-3, tc 1e-3.
@@ -58,9 +58,14 @@ def main():
     ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--disp-max", type=float, default=1e-3)
+    ap.add_argument("--springs", default="explicit",
+                    help="explicit (LF_DEM's scheme, as in the table; the reduction is then "
+                         "off) or implicit (the engine's default; use with --disp-max 2e-3 "
+                         "--tol 1e-3)")
     args = ap.parse_args()
     params = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, tc=1e-3, disp_max=args.disp_max,
-                         solver=args.solver, solver_tol=args.tol)
+                         solver=args.solver, solver_tol=args.tol, springs=args.springs,
+                         **({"solver_reduction": 1.0} if args.springs == "explicit" else {}))
     cols = ["case", "N", "phi", "steps_per_strain", "ms_per_step", "cpu_s_per_strain",
             "lfdem_cpu_s", "iters", "eta_r", "max_overlap"]
     print(" | ".join(cols))

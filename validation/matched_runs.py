@@ -46,7 +46,8 @@ def main():
     results = []
     for tol, dmax in zip((float(v) for v in args.tols.split(",")),
                          (float(v) for v in args.disp_max.split(","))):
-        p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver_tol=tol, disp_max=dmax)
+        p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver_tol=tol, disp_max=dmax,
+                        springs="explicit", solver_reduction=1.0)  # LF_DEM's scheme
         d, steps, cpu = run(x, a, box, p, args.strain)
         stats = {name: block_mean(d[:, 0], d[:, k], args.transient)[:2]
                  for k, name in ((1, "eta_r"), (2, "N2"), (3, "Pi"))}

@@ -43,7 +43,9 @@ def main():
         for seed in (int(v) for v in args.seeds.split(",")):
             x, box = random_configuration(a, phi, seed)
             for solver in ("pcg", "dilu"):
-                p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver=solver)
+                p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver=solver,
+                                springs="explicit", disp_max=1e-3, solver_tol=1e-6,
+                                solver_reduction=1.0)  # LF_DEM's scheme
                 eng = Engine(x, a, box, p)
                 t0 = time.process_time()
                 d = sampled_run(eng, args.strain, FIELDS)

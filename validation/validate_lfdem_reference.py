@@ -6,6 +6,7 @@ strains 1-6, block errors): eta_r = 47.5 +- 1.0, N1 = -1.6 +- 1.6, N2 = -16.9 +-
 Pi = 60 +- 2.3.
 
 Usage: python validation/validate_lfdem_reference.py [--strain 10] [--seed 1] [--kn 2000]
+       [--springs implicit --disp-max 2e-3 --tol 1e-3 --reduction 0.03]   # engine defaults
 Prints the time averages with block-average standard errors (blocks of 1 strain).
 """
 
@@ -36,12 +37,19 @@ def main():
     ap.add_argument("--disp-max", type=float, default=1e-3)
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--solver", default="pcg")
+    ap.add_argument("--springs", default="explicit",
+                    help="explicit (LF_DEM's scheme, as in the reference) or the engine's "
+                         "default since issue 11, implicit (with --disp-max 2e-3 --tol 1e-3 "
+                         "--reduction 0.03)")
+    ap.add_argument("--reduction", type=float, default=1.0,
+                    help="warm-start reduction of the CG solves (ModelParams.solver_reduction)")
     ap.add_argument("--out", default=None, help="optional .npz with the time series")
     args = ap.parse_args()
     a, _ = bidisperse_radii(1.4, 0.5, args.n)
     x, box = random_configuration(a, args.phi, args.seed)
     p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, tc=1e-3, disp_max=args.disp_max,
-                    solver=args.solver, solver_tol=args.tol)
+                    solver=args.solver, solver_tol=args.tol, springs=args.springs,
+                    solver_reduction=args.reduction)
     eng = Engine(x, a, box, p)
     t0 = time.process_time()
     data = sampled_run(eng, args.strain, ("eta_r", "N1", "N2", "Pi", "max_overlap", "contact_number"))

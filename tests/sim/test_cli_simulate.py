@@ -40,6 +40,8 @@ def test_short_mono_run(tmp_path, capsys):
         assert np.all(np.isfinite(ds.eta_r)) and np.all(ds.eta_r > 1)
         np.testing.assert_allclose(ds.eta_r, ds.eta_r_hyd + ds.eta_r_con, rtol=1e-12)
         assert ds.attrs["transient"] == 0.05 and ds.attrs["param_mu"] == 0.2
+        assert ds.attrs["param_springs"] == "implicit" and ds.attrs["param_solver_tol"] == 1e-3
+        assert ds.attrs["param_solver_reduction"] == 0.03 and ds.attrs["param_disp_max"] == 2e-3
         assert ds.attrs["kn_rule"].startswith("sim.stiffness.initial_stiffness")
         assert ds.snapshot_x.shape == (2, 40, 3) and np.all(np.isfinite(ds.snapshot_x))
         vol = ds.attrs["box_lx"] * ds.attrs["box_ly"] * ds.attrs["box_lz"]
@@ -135,6 +137,7 @@ def test_radius_sources(tmp_path):
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--snapshots", -1], "snapshots"),
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--checkpoint-every", 0], "checkpoint"),
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--kn", -5], "kn"),
+    (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--solver-tol", 0], "solver_tol"),
     (["--radii", "/nonexistent/r.txt", "--phi", 0.5, "--strain", 1], "does not exist"),
     (["--init-config", "/nonexistent/c.dat", "--strain", 0], "does not exist"),
     (["--mono", "--phi", 0.5, "--n", 10, "--strain", 1, "--target-error", 0.05],
