@@ -68,7 +68,9 @@ paper:
 # largest radii). Measured end to end on an idle 2-core machine: 1 h 17 min with
 # `snakemake -j2` (2.46 core-hours; the phi = 0.6 runs are 73 % of it; README "Tiers").
 # The phi_m_map group (18 runs, added later) is not in that measurement: 105 runs now.
-# The scheduler cost model below is deliberately ~2x higher (`polysusp campaign
+# The scheduler cost model below is fitted to 34 default-tier runs of the engine defaults of
+# issue 11 (benchmarks/fit_cost_model.py, 2026-12-17, 2-core Xeon @ 2.00 GHz; README "Tiers"):
+# it bounds the median phi = 0.6 run and overestimates dilute ones (`polysusp campaign
 # config/config.yaml` prints it). Stress correlation time measured at phi = 0.56: ~0.16 strain,
 # so 0.5-strain blocks are nearly independent.
 simulation:
@@ -86,8 +88,8 @@ simulation:
   # (sim.stiffness.initial_stiffness), raised during the transient
   cost:                      # measured CPU cost per particle-step and steps per strain
     overhead_s: 10.0
-    seconds_per_particle_step: 2.0e-5
-    steps_per_strain: 5000.0
+    seconds_per_particle_step: 1.9e-5
+    steps_per_strain: 6300.0
 
 campaign:
   groups:

@@ -248,15 +248,15 @@ properties:
             minimum: 0
             default: 10.0
           seconds_per_particle_step:
-            description: CPU time per particle per time step on one core [s] (measured 1e-5 to 2.2e-5).
+            description: CPU time per particle per time step on one core [s] (median 1.9e-5 over 34 default-tier runs, benchmarks/fit_cost_model.py).
             type: number
             exclusiveMinimum: 0
-            default: 2.0e-5
+            default: 1.9e-5
           steps_per_strain:
-            description: Adaptive time steps per strain unit in dense suspensions.
+            description: Adaptive time steps per strain unit in dense suspensions (the largest of those runs, 6300).
             type: number
             exclusiveMinimum: 0
-            default: 5000.0
+            default: 6300.0
           safety:
             description: Factor on the estimated runtime for the scheduler request.
             type: number

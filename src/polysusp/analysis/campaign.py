@@ -56,8 +56,8 @@ SIMULATION_DEFAULTS = {
     "max_strain": None,
     "cost": {
         "overhead_s": 10.0,
-        "seconds_per_particle_step": 2.0e-5,
-        "steps_per_strain": 5000.0,
+        "seconds_per_particle_step": 1.9e-5,
+        "steps_per_strain": 6300.0,
         "safety": 2.0,
         "mem_base_mb": 600.0,
         "mem_per_particle_mb": 0.3,
