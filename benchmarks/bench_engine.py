@@ -17,7 +17,7 @@ import numpy as np
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 CASES = {  # name: (delta, zeta, N, phi, LF_DEM CPU s per strain)
     "ref500": (1.4, 0.5, 500, 0.55, 403.0),
@@ -63,9 +63,9 @@ def main():
                          "off) or implicit (the engine's default; use with --disp-max 2e-3 "
                          "--tol 1e-3)")
     args = ap.parse_args()
-    params = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, tc=1e-3, disp_max=args.disp_max,
-                         solver=args.solver, solver_tol=args.tol, springs=args.springs,
-                         **({"solver_reduction": 1.0} if args.springs == "explicit" else {}))
+    scheme = dict(LFDEM_SCHEME) if args.springs == "explicit" else {"springs": args.springs}
+    scheme.update(disp_max=args.disp_max, solver_tol=args.tol)
+    params = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, tc=1e-3, solver=args.solver, **scheme)
     cols = ["case", "N", "phi", "steps_per_strain", "ms_per_step", "cpu_s_per_strain",
             "lfdem_cpu_s", "iters", "eta_r", "max_overlap"]
     print(" | ".join(cols))

@@ -20,7 +20,7 @@ from polysusp.psd import bidisperse_radii
 from polysusp.sim import solver as S
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 
 def _timed(fn, repeat=3):
@@ -93,8 +93,7 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--strain", type=float, default=0.3)
     args = ap.parse_args()
-    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, disp_max=1e-3,  # LF_DEM's scheme
-                    springs="explicit", solver_tol=1e-6, solver_reduction=1.0)
+    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, **LFDEM_SCHEME)
     print("N | pcg_cold_ms (it) | pcg_warm_ms (it) | pcg_warm_threads_ms | splu_ms | cholmod_ms | "
           "eta_r rel. error at tol 1e-4/1e-5/1e-6/1e-8")
     for n in (int(v) for v in args.sizes.split(",")):

@@ -16,7 +16,7 @@ import numpy as np
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 
 def main():
@@ -25,8 +25,7 @@ def main():
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--c", default="0.1,0.2")
     args = ap.parse_args()
-    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, disp_max=1e-3,  # LF_DEM's scheme
-                    springs="explicit", solver_tol=1e-6, solver_reduction=1.0)
+    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, **LFDEM_SCHEME)
     a, _ = bidisperse_radii(1.4, 0.5, args.n)
     x, box = random_configuration(a, 0.55, 1)
     e = Engine(x, a, box, p)

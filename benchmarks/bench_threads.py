@@ -14,7 +14,7 @@ import time
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 
 def main():
@@ -24,8 +24,7 @@ def main():
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--warm", type=float, default=0.1)
     args = ap.parse_args()
-    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, springs="explicit", disp_max=1e-3,
-                    solver_tol=1e-6, solver_reduction=1.0)  # LF_DEM's scheme
+    p = ModelParams(mu=0.2, kn=2000.0, kt=1000.0, **LFDEM_SCHEME)
     a, _ = bidisperse_radii(1.4, 0.5, args.n)
     x, box = random_configuration(a, 0.55, 1)
     e = Engine(x, a, box, p)

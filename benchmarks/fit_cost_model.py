@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from polysusp.analysis.campaign import run_seconds
+
 
 def runs(results: Path) -> list[dict]:
     """One dict per simulate job that has both a benchmark file and a run file."""
@@ -66,7 +68,9 @@ def main():
     spps = float(np.median([max(r["cpu"] - args.overhead, 0.0) / (r["N"] * r["steps"])
                             for r in rs]))
     steps = float(max(r["steps"] / r["strain"] for r in rs))
-    model = [args.overhead + r["N"] * r["strain"] * steps * spps for r in rs]
+    cost = {"overhead_s": args.overhead, "seconds_per_particle_step": spps,
+            "steps_per_strain": steps}
+    model = [run_seconds(r["N"], r["strain"], cost) for r in rs]
     ratio = np.array(model) / np.array([r["cpu"] for r in rs])
     print(f"fit: overhead_s {args.overhead:g}, seconds_per_particle_step {spps:.2e}, "
           f"steps_per_strain {steps:.0f}")

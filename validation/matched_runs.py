@@ -18,7 +18,7 @@ from common import block_mean, sampled_run
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 
 def run(x, a, box, params, strain):
@@ -46,8 +46,8 @@ def main():
     results = []
     for tol, dmax in zip((float(v) for v in args.tols.split(",")),
                          (float(v) for v in args.disp_max.split(","))):
-        p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver_tol=tol, disp_max=dmax,
-                        springs="explicit", solver_reduction=1.0)  # LF_DEM's scheme
+        p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2,
+                        **{**LFDEM_SCHEME, "solver_tol": tol, "disp_max": dmax})
         d, steps, cpu = run(x, a, box, p, args.strain)
         stats = {name: block_mean(d[:, 0], d[:, k], args.transient)[:2]
                  for k, name in ((1, "eta_r"), (2, "N2"), (3, "Pi"))}

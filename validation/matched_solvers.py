@@ -20,7 +20,7 @@ from common import block_mean, sampled_run
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 FIELDS = ("eta_r", "N1", "N2", "Pi")
 
@@ -44,8 +44,7 @@ def main():
             x, box = random_configuration(a, phi, seed)
             for solver in ("pcg", "dilu"):
                 p = ModelParams(mu=0.2, kn=args.kn, kt=args.kn / 2, solver=solver,
-                                springs="explicit", disp_max=1e-3, solver_tol=1e-6,
-                                solver_reduction=1.0)  # LF_DEM's scheme
+                                **LFDEM_SCHEME)
                 eng = Engine(x, a, box, p)
                 t0 = time.process_time()
                 d = sampled_run(eng, args.strain, FIELDS)

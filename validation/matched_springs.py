@@ -1,16 +1,16 @@
 """Matched runs: implicit tangential springs against LF_DEM's explicit scheme (issue 11).
 
-Baseline (LF_DEM's scheme, the engine's defaults up to 8325d2a): springs explicit in the
-predictor-corrector, block-Jacobi CG at tolerance 1e-6, disp_max = 1e-3. Variants: ``implicit_2e-3`` (springs
-of sticking contacts linearly implicit, D-ILU preconditioned CG, disp_max = 2e-3) and
-``implicit_1e-3`` (the same at the baseline's step bound), ``midpoint_2e-3`` (the springs
-implicit over half the step bound, ``--springs midpoint``), all at tolerance 1e-6;
-``implicit_2e-3_pcg_1e-3_c0.03``: the engine's defaults since issue 11 (implicit springs,
-block-Jacobi CG at tolerance 1e-3 with the warm-start reduction 0.03, disp_max = 2e-3);
-``implicit_2e-3_pcg_3e-4`` the same at tolerance 3e-4.
-All start from
-the same random configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt
-= kn/2) and mu = 0.2. For each case and variant the script pools the block means (blocks of
+Baseline (``params.LFDEM_SCHEME``, the engine's defaults up to 8325d2a): springs explicit in
+the predictor-corrector, block-Jacobi CG at tolerance 1e-6, disp_max = 1e-3. Variants:
+``implicit_2e-3`` (springs of sticking contacts linearly implicit, D-ILU preconditioned CG,
+disp_max = 2e-3) and ``implicit_1e-3`` (the same at the baseline's step bound),
+``midpoint_2e-3`` (the springs implicit over half the step bound, ``--springs midpoint``), all
+at tolerance 1e-6; ``implicit_2e-3_pcg_1e-3_c0.03``: the engine's defaults since issue 11
+(implicit springs, block-Jacobi CG at tolerance 1e-3 with the warm-start reduction 0.03,
+disp_max = 2e-3); ``implicit_2e-3_pcg_3e-4`` the same at tolerance 3e-4 and
+``implicit_2e-3_pcg_1e-3`` without the reduction. All start from the same random
+configuration per seed, with the same fixed kn (``initial_stiffness(phi)``, kt = kn/2) and
+mu = 0.2. For each case and variant the script pools the block means (blocks of
 ``--block`` strain after ``--transient``) of all seeds and prints eta_r, N1, N2, Pi as mean +-
 standard error of the seed means, their difference in combined sigma, steps and CPU seconds
 per strain. ``--from-json`` re-summarises saved runs.
@@ -34,7 +34,7 @@ from common import block_means, sampled_run
 from polysusp.psd import bidisperse_radii
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 from polysusp.sim.stiffness import initial_stiffness
 
 FIELDS = ("eta_r", "N1", "N2", "Pi", "max_overlap")
@@ -42,19 +42,18 @@ CASES = {  # name: (delta, zeta, phi); delta = 1 is monodisperse
     "mono_0.60": (1.0, 0.0, 0.60),
     "bi2_0.58": (2.0, 0.65, 0.58),
 }
-VARIANTS = {
-    "baseline": dict(springs="explicit", solver="pcg", disp_max=1e-3, solver_tol=1e-6,
-                     solver_reduction=1.0),
-    "implicit_2e-3": dict(springs="implicit", solver="dilu", disp_max=2e-3,
-                          solver_tol=1e-6, solver_reduction=1.0),
-    "implicit_1e-3": dict(springs="implicit", solver="dilu", disp_max=1e-3,
-                          solver_tol=1e-6, solver_reduction=1.0),
-    "midpoint_2e-3": dict(springs="midpoint", solver="dilu", disp_max=2e-3,
-                          solver_tol=1e-6, solver_reduction=1.0),
-    "implicit_2e-3_pcg_3e-4": dict(springs="implicit", solver="pcg", disp_max=2e-3,
-                                   solver_tol=3e-4, solver_reduction=0.03),
+VARIANTS = {  # LF_DEM's scheme and variants of it (tolerance 1e-6, no reduction) ...
+    "baseline": dict(LFDEM_SCHEME),
+    "implicit_2e-3": dict(LFDEM_SCHEME, springs="implicit", solver="dilu", disp_max=2e-3),
+    "implicit_1e-3": dict(LFDEM_SCHEME, springs="implicit", solver="dilu", disp_max=1e-3),
+    "midpoint_2e-3": dict(LFDEM_SCHEME, springs="midpoint", solver="dilu", disp_max=2e-3),
+    # ... and the engine's defaults since issue 11 (also at tolerance 3e-4)
     "implicit_2e-3_pcg_1e-3_c0.03": dict(springs="implicit", solver="pcg", disp_max=2e-3,
                                          solver_tol=1e-3, solver_reduction=0.03),
+    "implicit_2e-3_pcg_3e-4": dict(springs="implicit", solver="pcg", disp_max=2e-3,
+                                   solver_tol=3e-4, solver_reduction=0.03),
+    "implicit_2e-3_pcg_1e-3": dict(springs="implicit", solver="pcg", disp_max=2e-3,
+                                   solver_tol=1e-3, solver_reduction=1.0),
 }
 
 

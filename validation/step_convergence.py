@@ -23,7 +23,7 @@ from common import sampled_run
 
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 DEFAULT_SETTINGS = ("explicit:5e-4,explicit:1e-3,explicit:2e-3,explicit:4e-3,"
                     "implicit:1e-3,implicit:2e-3,implicit:4e-3,implicit:8e-3")
@@ -33,9 +33,8 @@ def setting(springs: str, dmax: str, extra: list[str]) -> dict:
     """ModelParams keywords of one ``springs:disp_max[:key=value...]`` item; implicit and
     midpoint springs default to the D-ILU solver, all to tolerance 1e-6 without the warm-start
     reduction (the engine's settings up to 8325d2a); values of numeric keys are floats."""
-    kw = dict(springs=springs, disp_max=float(dmax),
-              solver="pcg" if springs == "explicit" else "dilu", solver_tol=1e-6,
-              solver_reduction=1.0)
+    kw = {**LFDEM_SCHEME, "springs": springs, "disp_max": float(dmax),
+          "solver": "pcg" if springs == "explicit" else "dilu"}
     for item in extra:
         key, value = item.split("=")
         kw[key] = value if key in ("solver", "integrator") else float(value)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from polysusp.sim.engine import Engine
-from polysusp.sim.params import ModelParams
+from polysusp.sim.params import LFDEM_SCHEME, ModelParams
 
 from .conftest import REFERENCE
 from .conftest import STATIC as STATIC_REF
@@ -121,7 +121,7 @@ MILESTONES_EQUAL = {m["strain"]: (m["dx"], m["dy"], m.get("gap"))
 #: the engine's defaults (implicit springs, disp_max 2e-3, CG tolerance 1e-3 with the
 #: warm-start reduction) and LF_DEM's settings (explicit, 1e-3, tight solves)
 SCHEMES = {"defaults": {},
-           "lfdem": dict(springs="explicit", disp_max=1e-3, solver_tol=1e-6, solver_reduction=1.0)}
+           "lfdem": LFDEM_SCHEME}
 
 
 @pytest.mark.parametrize("scheme", SCHEMES)

@@ -15,6 +15,10 @@ LUBRICATION_MODELS = ("tangential", "normal")
 ROT_STRESSLETS = ("lfdem", "jeffrey")
 SOLVERS = ("pcg", "dilu", "direct")
 SPRINGS = ("explicit", "implicit", "midpoint")
+#: LF_DEM's scheme, the engine's defaults up to 8325d2a (before issue 11): explicit springs at
+#: LF_DEM's step bound, tight solves, no warm-start reduction; ``ModelParams(**LFDEM_SCHEME)``
+LFDEM_SCHEME = {"springs": "explicit", "disp_max": 1.0e-3, "solver_tol": 1.0e-6,
+                "solver_reduction": 1.0}
 
 
 @dataclass(frozen=True)
