@@ -63,16 +63,15 @@ paper:
   check_captions: true       # the PDF's text (pypdf) must contain every caption
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed: 87
-# runs (bidisperse cases with few large spheres get up to N = 540 so that the box holds four
-# largest radii). Measured end to end on an idle 2-core machine: 1 h 17 min with
-# `snakemake -j2` (2.46 core-hours; the phi = 0.6 runs are 73 % of it; README "Tiers").
-# The phi_m_map group (18 runs, added later) is not in that measurement: 105 runs now.
-# The scheduler cost model below is fitted to 34 default-tier runs of the engine defaults of
-# issue 11 (benchmarks/fit_cost_model.py, 2026-12-17, 2-core Xeon @ 2.00 GHz; README "Tiers"):
-# it bounds the median phi = 0.6 run and overestimates dilute ones (`polysusp campaign
-# config/config.yaml` prints it). Stress correlation time measured at phi = 0.56: ~0.16 strain,
-# so 0.5-strain blocks are nearly independent.
+# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed: 105
+# runs, 18 of them for the phi_m map (bidisperse cases with few large spheres get up to
+# N = 540 so that the box holds four largest radii). Wall time and core-hours: README "Tiers";
+# each measurement with its command, commit and machine: docs/measurements.md.
+# The scheduler cost model below is fitted to measured default-tier runs
+# (benchmarks/fit_cost_model.py; docs/measurements.md): it bounds the median phi = 0.6 run and
+# overestimates dilute ones (`polysusp campaign config/config.yaml` prints it). Stress
+# correlation time measured at phi = 0.56: ~0.16 strain, so 0.5-strain blocks are nearly
+# independent.
 simulation:
   n_particles: 200           # default N (raised per bidisperse case where the box is too small)
   strain: 4.0                # run length [strain] (paper 30)
@@ -81,8 +80,6 @@ simulation:
   seeds: [1]                 # one initial configuration per (case, phi)
   snapshots: 2               # configurations stored per run file
   threads: 1                 # one core per run; -j2 runs two at once
-  block_strain: 0.5          # batch-means block length [strain]
-  min_blocks: 4
   # model: not set, so the schema's defaults apply (those of polysusp.sim.params.ModelParams:
   # mu = 0.2 as in the paper); kn from polysusp simulate's phi-dependent rule
   # (sim.stiffness.initial_stiffness), raised during the transient
@@ -114,6 +111,19 @@ campaign:
       normal: {alpha: [0.10, 0.20]}
       lognormal: {alpha: [0.10, 0.20, 0.30]}
       phi: [0.50]
+    - name: decisions        # three seeds where a verdict at phi >= 0.58 rests on the point
+      # (polysusp.stats: one run there can sit in one long-lived state; the seed scatter is
+      # the error): mono phi_m, phi_m rising with delta, the reductions at phi = 0.6
+      mono: true
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.58, 0.60]
+      seeds: [1, 2, 3]
+    - name: decisions_phi06  # the delta = 4 minimum and the polydisperse reductions
+      bidisperse: {delta: [4], zeta: [0.35, 0.50]}
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      phi: [0.60]
+      seeds: [1, 2, 3]
     - name: phi_m_map        # fills the (delta, zeta) plane for the phi_m map of `polysusp
       # predict` (small here: delta 1.25, 1.5 beside the delta 2-4 cases above; 18 runs)
       bidisperse: {delta: [1.25, 1.5], zeta: [0.35, 0.65, 0.85]}

@@ -1,5 +1,6 @@
 # Paper tier: the full campaign of Pednekar, Chun & Morris (2018).
-# Applied on top of config/config.yaml: snakemake -j2 --configfile config/paper.yaml
+# Applied on top of config/config.yaml (--configfile config/paper.yaml). Its cost (README
+# "Tiers") calls for a cluster: README "Running on a SLURM cluster" (workflow/profiles/slurm).
 tier: paper
 
 psd:
@@ -32,8 +33,6 @@ simulation:
   transient: 2.0
   seeds: [1, 2]
   snapshots: 4
-  block_strain: 1.0
-  min_blocks: 4
 
 campaign:
   groups:

@@ -20,16 +20,14 @@ paper:
 
 # Tiny runs: N = 50 (60-70 for bi_d2_z0.15/0.35, raised automatically so that the box holds
 # 4 largest radii), 0.5 strain, 1 seed, delta = 2 only (delta 3 and 4 need N >= 110-540);
-# every dataset, fit and claim row exists (rows without data say n/a). 28 runs of a few CPU
-# seconds each; the whole DAG took 3.5 min wall (1m50 CPU) with -j2 on a loaded 2-core machine.
+# every dataset, fit and claim row exists (rows without data are `not run`). 28 runs of a few
+# CPU seconds each; wall time: README "Tiers" (measurements: docs/measurements.md).
 simulation:
   n_particles: 50
   strain: 0.5
   transient: 0.1
   seeds: [1]
   snapshots: 1
-  block_strain: 0.1
-  min_blocks: 4
   checkpoint_every: 60.0
 
 campaign:

@@ -19,7 +19,7 @@ def synthetic_campaign(tmp_path_factory):
     for case in ["mono", *BI, *POLY]:
         phis = PHIS if (not case.startswith("bi") or case.endswith("0.65")) else [0.60]
         for phi in phis:
-            for seed in (1, 2):
+            for seed in (1, 2, 3):
                 p = root / run_path(case, phi, seed, root="runs")
                 truth = write_synthetic_run(p, case, phi, seed, n_particles=24, strain=6.0,
                                             transient=1.0, noise=0.05)

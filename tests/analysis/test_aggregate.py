@@ -16,7 +16,7 @@ def rheo(synthetic_campaign):
 
 
 def test_shapes_mask_and_nan_for_missing(rheo, synthetic_campaign):
-    assert rheo.sizes["seed"] == 2 and rheo.sizes["phi"] == 5
+    assert rheo.sizes["seed"] == 3 and rheo.sizes["phi"] == 5
     assert rheo["eta_r"].dims == ("case", "phi")
     assert rheo["eta_r_seed"].dims == ("case", "phi", "seed")
     # 0.54 was requested but never simulated: masked and NaN everywhere
@@ -29,16 +29,24 @@ def test_shapes_mask_and_nan_for_missing(rheo, synthetic_campaign):
 
 
 def test_values_within_errors_of_truth(rheo, synthetic_campaign):
-    z = []
+    """Three seeds per point: the error is their scatter with 2 degrees of freedom, so the
+    t interval (4.5 errors) holds the truth in ~95 % of points, 2 errors in ~82 %."""
+    from polysusp.stats import t_factor
+
+    z, inside = [], []
     for (case, phi, seed), (_, truth) in synthetic_campaign.items():
         if seed != 1:
             continue
         for name in ("eta_r", "N2", "Pi", "eta_r_hyd"):
             v = float(rheo[name].sel(case=case, phi=phi))
             e = float(rheo[name + "_err"].sel(case=case, phi=phi))
-            z.append((v - truth[name]) / e)
-    z = np.abs(np.array(z))
-    assert np.mean(z < 2) > 0.85  # errors are honest (not too small) ...
+            dof = float(rheo[name.removesuffix("_hyd") + "_dof"].sel(case=case, phi=phi))
+            assert dof == 2.0
+            z.append(abs(v - truth[name]) / e)
+            inside.append(z[-1] < t_factor(dof))
+    z = np.array(z)
+    assert np.mean(inside) > 0.88  # errors are honest (not too small) ...
+    assert 0.7 < np.mean(z < 2) < 0.95
     assert np.median(z) > 0.2  # ... and not absurdly large
     assert float(rheo["contact_number"].sel(case="mono", phi=0.6)) == pytest.approx(
         synthetic_truth("mono", 0.6)["contact_number"], rel=1e-3)
@@ -63,7 +71,7 @@ def test_every_variable_has_units_and_long_name(rheo):
         assert "units" in var.attrs and "long_name" in var.attrs, name
     for key in ("tier", "error_method", "provenance"):
         assert key in rheo.attrs
-    assert "batch means" in rheo.attrs["error_method"]
+    assert "blocks" in rheo.attrs["error_method"] and "seeds" in rheo.attrs["error_method"]
 
 
 def test_roundtrip_netcdf(rheo, tmp_path):
@@ -78,7 +86,7 @@ def test_particle_stress(synthetic_campaign):
              if phi == 0.6 and "normal" in c]
     ps = ag.build_particle_stress(files, tier="test")
     assert ps.attrs["phi"] == 0.6
-    assert ps["radius"].dims == ("case", "particle") and ps.sizes["particle"] == 48
+    assert ps["radius"].dims == ("case", "particle") and ps.sizes["particle"] == 72
     a = ps["radius"].sel(case="normal_a0.20").values
     eta = synthetic_truth("normal_a0.20", 0.6)["eta_r"]
     np.testing.assert_allclose(ps["stress_hyd_xy"].sel(case="normal_a0.20"), 2 * a**3 * eta)

@@ -153,16 +153,14 @@ def test_precision_targeted_groups():
     sized for the cap; a fixed-length job gets only the block settings of its error estimate."""
     from types import SimpleNamespace as W
 
-    cfg = {"simulation": {**CFG["simulation"], "target_error": 0.05, "max_strain": 12.0,
-                          "block_strain": 0.5},
+    cfg = {"simulation": {**CFG["simulation"], "target_error": 0.05, "max_strain": 12.0},
            "campaign": {"groups": [
                {"name": "dense", "mono": True, "phi": [0.6]},
                {"name": "dilute", "mono": True, "phi": [0.5], "target_error": None}]}}
     rules = cp.CampaignRules(cfg)
     dense, dilute = W(case="mono", phi="0.60", seed="1"), W(case="mono", phi="0.50", seed="1")
-    assert rules.params(dense)["stop_args"] == (
-        "--block-strain 0.5 --min-blocks 4 --target-error 0.05 --max-strain 12.0")
-    assert rules.params(dilute)["stop_args"] == "--block-strain 0.5 --min-blocks 4"
+    assert rules.params(dense)["stop_args"] == "--target-error 0.05 --max-strain 12.0"
+    assert rules.params(dilute)["stop_args"] == ""
     assert rules.job(dilute).max_strain is None and rules.job(dilute).strain_cap == 3.0
     cost = rules.sim["cost"]
     assert rules.resources(dense) == cp.estimate_resources(100, 12.0, cost)

@@ -167,7 +167,7 @@ def test_missing_data_not_run():
 def test_every_row_states_null_criterion_and_needed_error(paper_rows):
     for r in paper_rows.values():
         assert set(r) == set(claims.COLUMNS) and r["verdict"] in VERDICTS
-        assert r["null"] and "reproduced if our 2-sigma interval" in r["criterion"]
+        assert r["null"] and "reproduced if our interval (2 sigma, Student t)" in r["criterion"]
     needed = {k: r["needed_error"] for k, r in paper_rows.items()}
     assert needed["zeta at the eta_r minimum, delta=2, phi=0.60"] == pytest.approx(0.075)
     assert needed["eta_r reduction from mono, normal_a0.20, phi=0.60"] == pytest.approx(0.25)
@@ -182,14 +182,16 @@ def test_zeta_min_error_is_calibrated():
     cases = ["mono", "a", "b", "c", "d", "e", "mono"]
     y = 3.0 + 4.0 * (z - 0.62) ** 2
     y[[0, -1]] = 5.0
-    best, err = claims.zeta_min(z, np.exp(y), np.zeros(z.size), cases)
-    assert best == pytest.approx(0.62, abs=1e-12) and err < 1e-12
+    best, err, dof, (lo, hi) = claims.zeta_min(z, np.exp(y), np.zeros(z.size), cases)
+    assert best == pytest.approx(0.62, abs=1e-12) and err < 1e-12 and dof == math.inf
+    assert lo == pytest.approx(best) and hi == pytest.approx(best)
     rng = np.random.default_rng(5)
     est, errs = [], []
     for _ in range(150):
         noisy = y + 0.03 * rng.standard_normal(z.size)
         noisy[-1] = noisy[0]  # mono: one measurement at both ends
-        b, e = claims.zeta_min(z, np.exp(noisy), 0.03 * np.exp(noisy), cases, n_draws=1000)
+        b, e, _, _ = claims.zeta_min(z, np.exp(noisy), 0.03 * np.exp(noisy), cases,
+                                     n_draws=1000)
         est.append(b), errs.append(e)
     assert np.mean(errs) == pytest.approx(np.std(est), rel=0.3)
     assert np.mean(est) == pytest.approx(0.62, abs=0.02)
@@ -203,11 +205,15 @@ def test_zeta_min_error_reaches_a_second_mode():
     cases = ["mono", "a", "b", "c", "d", "e", "mono"]
     v = np.array([497.3, 281.2, 117.4, 312.9, 185.3, 337.5, 497.3])
     e = np.array([213.5, 26.5, 3.9, 38.5, 56.8, 34.7, 213.5])
-    best, err = claims.zeta_min(z, v, e, cases)
+    best, err, dof, interval = claims.zeta_min(z, v, e, cases)
     assert best == pytest.approx(0.32, abs=0.01)
-    assert best + 2 * err >= 0.6
+    assert interval[1] >= 0.6
     assert Criterion((0.65, 0.70), ((-math.inf, 0.5), (1.0, math.inf)), tol=0.05).verdict(
-        best, err) == "inconclusive"
+        best, err, dof, interval) == "inconclusive"
+    # with 2 degrees of freedom per point the t tails put the interval further out
+    wide = claims.zeta_min(z, v, e, cases, dof=np.full(z.size, 2.0))
+    assert wide[3][1] >= interval[1] and wide[2] == math.inf
+    assert claims.zeta_min(z, v, e, cases, dof=np.r_[0.0, np.full(6, 5.0)])[2] == 0.0
 
 
 def test_zeta_min_flat_curve_reaches_the_null():
@@ -215,19 +221,22 @@ def test_zeta_min_flat_curve_reaches_the_null():
     cases = ["mono", "a", "b", "c", "d", "e", "mono"]
     v = np.full(z.size, 100.0)
     v[3] = 99.0  # lowest at 0.5 by 1 %, errors 10 %
-    best, err = claims.zeta_min(z, v, 10.0 * np.ones(z.size), cases)
+    best, err, dof, interval = claims.zeta_min(z, v, 10.0 * np.ones(z.size), cases)
     assert err > 0.2
     assert Criterion((0.65, 0.70), ((-math.inf, 0.5), (1.0, math.inf)), tol=0.05).verdict(
-        best, err) == "inconclusive"
+        best, err, dof, interval) == "inconclusive"
     # a curve rising away from mono: the minimum is at the end, zeta = 0, exactly
-    assert claims.zeta_min(z, 100 + 10 * np.sin(np.pi * z), 0.1 * np.ones(z.size), cases) == (
-        0.0, 0.0)
+    assert claims.zeta_min(z, 100 + 10 * np.sin(np.pi * z), 0.1 * np.ones(z.size), cases)[:2] \
+        == (0.0, 0.0)
 
 
 def test_reduction_error():
-    r, e = claims.reduction(50.0, 0.5, 100.0, 1.0)  # 1 % errors: first order
+    r, e, d = claims.reduction(50.0, 0.5, 100.0, 1.0)  # 1 % errors: first order
     assert r == 0.5 and e == pytest.approx(0.5 * math.hypot(0.01, 0.01), rel=0.02)
-    r, e = claims.reduction(50.0, 50.0, 100.0, 100.0)  # 100 %: the interval covers ln(v/vm)
+    assert d == math.inf
+    assert claims.reduction(50.0, 0.5, 100.0, 1.0, 4, 4)[2] == pytest.approx(8.0)
+    assert claims.reduction(50.0, 0.5, 100.0, 1.0, 0, 4)[2] == 0.0
+    r, e, _ = claims.reduction(50.0, 50.0, 100.0, 100.0)  # 100 %: the interval covers ln(v/vm)
     sigma = math.sqrt(2.0)
     lo, hi = 1 - 0.5 * math.exp(2 * sigma), 1 - 0.5 * math.exp(-2 * sigma)
     assert r - 2 * e == pytest.approx(lo) and r + 2 * e >= hi
@@ -235,7 +244,7 @@ def test_reduction_error():
 
 def test_log_ratio_and_weakest_step(paper_rows):
     ds = world(paper_law, 0.01)
-    d, s, n = claims.log_ratio(ds, "normal_a0.20", "mono")
+    d, s, n, _ = claims.log_ratio(ds, "normal_a0.20", "mono")
     assert n == 4 and d < 0 and s == pytest.approx(0.01 * math.sqrt(2) / 2)
     assert claims.log_ratio(ds, "mono", "mono")[0] == 0.0
     assert claims.log_ratio(ds, "mono", None)[2] == 0
@@ -243,8 +252,8 @@ def test_log_ratio_and_weakest_step(paper_rows):
     flipped["N2"].loc[{"case": "mono", "phi": 0.5}] *= -1
     assert claims.log_ratio(flipped, "normal_a0.05", "mono", "N2")[1] == math.inf
     assert claims.weakest_step([1.0, 3.0, 3.5], [0.1, 0.1, 0.1]) == pytest.approx(
-        (0.5, math.hypot(0.1, 0.1)))
-    assert all(math.isnan(x) for x in claims.weakest_step([1.0], [0.1]))
+        (0.5, math.hypot(0.1, 0.1), math.inf))
+    assert all(math.isnan(x) for x in claims.weakest_step([1.0], [0.1])[:2])
 
 
 def test_adding_a_claim_is_adding_an_entry(tmp_path):

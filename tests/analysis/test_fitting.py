@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from polysusp.analysis import fitting
 from polysusp.analysis.fitting import fit_amplitude_form, fit_maron_pierce, maron_pierce
 
 PHI = np.array([0.40, 0.45, 0.50, 0.54, 0.56, 0.58, 0.60])
@@ -52,3 +53,14 @@ def test_too_few_points_give_nan_and_nan_points_are_dropped():
     eta[2] = np.nan
     f = fit_maron_pierce(PHI, eta, 0.01 * np.nan_to_num(eta, nan=1.0))
     assert f.n_points == 6 and f.phi_m == pytest.approx(0.64, abs=1e-6)
+
+
+def test_phi_m_dof_combines_the_points():
+    """Welch-Satterthwaite over the points' shares: between the smallest and the sum of the
+    points' degrees of freedom, 0 if one point has none."""
+    phi = np.array([0.5, 0.55, 0.58, 0.6])
+    err = np.array([0.2, 0.6, 2.0, 6.0])
+    d = fitting.phi_m_dof(phi, err, [2.0, 2.0, 2.0, 2.0], 0.63)
+    assert 2.0 <= d <= 8.0
+    assert fitting.phi_m_dof(phi, err, [2.0, 2.0, 2.0, 0.0], 0.63) == 0.0
+    assert fitting.phi_m_dof(phi, err, [np.inf] * 4, 0.63) == np.inf

@@ -24,6 +24,9 @@ def render(markup: str, files: dict[str, str] | None = None, tmp_path=None) -> s
     return " ".join(text.split())
 
 
+#: the statement of a prediction's row in the claims table, as the workflow passes it in
+STATEMENT = "phi_m of {case} predicted from its size distribution"
+NO_PREDICTIONS = pd.DataFrame({"case": []})
 CLAIMS = pd.DataFrame({"claim": ["a_1 & b", "b", "c", "d"], "paper_value": ["> 0.9", "x", "y", "z"],
                        "our_value": ["0.9602", "nan", "1.5", "-1.039"], "error": ["0.0013", "nan", "", "0.1"],
                        "verdict": ["reproduced", "not run", "inconclusive", "reproduced"]})
@@ -32,7 +35,7 @@ CLAIMS = pd.DataFrame({"claim": ["a_1 & b", "b", "c", "d"], "paper_value": ["> 0
 def test_scorecard_counts_verdicts_and_renders(tmp_path):
     assert snippets.verdict_counts(CLAIMS) == {"reproduced": 2, "contradicted": 0,
                                                "inconclusive": 1, "not run": 1}
-    typ = snippets.scorecard_typ(CLAIMS)
+    typ = snippets.scorecard_typ(CLAIMS, NO_PREDICTIONS, STATEMENT)
     assert '#let claims-total = "4"' in typ and '#let claims-reproduced = "2"' in typ
     assert '#let claims-not-run = "1"' in typ
     text = render('#import "/s.typ" as s\n#s.claims-total: #s.verdict-summary. #s.scorecard-table',
@@ -110,13 +113,10 @@ def test_highlights_render(rheology, fits, tmp_path):
     assert text.startswith(f"{pm} 0.6 ")
 
 
-def test_error_method_states_the_block_length_and_count():
-    from polysusp.analysis.timeavg import ERROR_METHOD
+def test_error_method_is_the_recorded_one():
+    from polysusp.stats import ERROR_METHOD
 
-    text = snippets.error_method_text({"error_method": ERROR_METHOD, "block_strain": 0.5,
-                                       "min_blocks": 4})
-    assert "about 0.5 strain (>= 4 blocks)" in text
-    assert "block_strain" not in text and "min_blocks" not in text
+    assert snippets.error_method_text({"error_method": ERROR_METHOD}) == ERROR_METHOD
     assert snippets.error_method_text({}) == "not recorded"
 
 
@@ -146,20 +146,52 @@ def test_scorecard_knows_exactly_the_verdicts_of_the_claims():
 
 
 def test_prediction_summary_counts_the_prediction_rows_only():
-    from polysusp.predict.validate import PREDICTION_CLAIM as P
-
+    P = STATEMENT
     rows = pd.DataFrame({
         "claim": [P.format(case="normal_a0.20"), P.format(case="lognormal_a0.30"),
-                  P.format(case="normal_a0.10"), "phi_m of mono"],
-        "our_value": ["-0.0123", "0.004", "nan", "0.6"], "error": ["0.004", "0.003", "nan", "0.01"],
-        "verdict": ["contradicted", "inconclusive", "not run", "reproduced"]})
-    text = snippets.prediction_summary(rows)
+                  P.format(case="normal_a0.10"), "phi_m of mono",
+                  "normal_a0.20 eta_r within error of mono"],
+        "our_value": ["-0.0123", "0.004", "nan", "0.6", "9"],
+        "error": ["0.004", "0.003", "nan", "0.01", "0.1"],
+        "verdict": ["contradicted", "inconclusive", "not run", "reproduced", "reproduced"]})
+    pred = pd.DataFrame({"case": ["lognormal_a0.30", "normal_a0.10", "normal_a0.20"]})
+    text = snippets.prediction_summary(rows, pred, P)
     assert text.startswith("Of the 3 polydisperse suspensions of this tier, 2 have both")
     assert "1 contradicted and 1 inconclusive;" in text
     assert text.endswith("is \u22120.012 \u00b1 0.004 (normal_a0.20).")
-    one = snippets.prediction_summary(rows.iloc[1:])
+    one = snippets.prediction_summary(rows, pred.iloc[:2], P)
     assert "2 polydisperse suspensions of this tier, 1 has both" in one
     assert "is +0.004 \u00b1 0.003 (lognormal_a0.30)." in one
-    assert "none is tested" in snippets.prediction_summary(rows.iloc[2:3])
-    assert "no polydisperse case" in snippets.prediction_summary(rows.iloc[3:])
-    assert '#let prediction-summary = "Of the 3' in snippets.scorecard_typ(rows)
+    assert "none is tested" in snippets.prediction_summary(rows, pred.iloc[1:2], P)
+    assert "no polydisperse case" in snippets.prediction_summary(rows, NO_PREDICTIONS, P)
+    assert '#let prediction-summary = "Of the 3' in snippets.scorecard_typ(rows, pred, P)
+    # a case of the prediction table without its claims row: the claims table is stale
+    with pytest.raises(UserError, match="no row 'phi_m of normal_a0.30 predicted.*rebuild"):
+        snippets.prediction_summary(rows, pd.DataFrame({"case": ["normal_a0.30"]}), P)
+
+
+def test_prediction_table_is_read_as_data(tmp_path):
+    """The table rule phi_m_predicted writes (polysusp.predict.validate.write_table), read by
+    the snippets without importing predict; its statement is the one the workflow passes."""
+    import math
+
+    from polysusp.predict import validate
+
+    df = pd.DataFrame([{**{k: math.nan for k in validate.COLUMNS + validate.EXTRA},
+                        "case": "normal_a0.20", "predicted": 0.66, "predicted_err": 0.002,
+                        "simulated": 0.65, "simulated_err": 0.003, "status": "ok"}],
+                      columns=list(validate.COLUMNS + validate.EXTRA))
+    path = tmp_path / "phi_m_predicted.csv"
+    validate.write_table(df, path)
+    table = snippets.read_predictions(path)
+    assert list(table["case"]) == ["normal_a0.20"]
+    assert STATEMENT == validate.PREDICTION_CLAIM
+    claims = pd.DataFrame({"claim": [validate.PREDICTION_CLAIM.format(case="normal_a0.20")],
+                           "our_value": ["0.01"], "error": ["0.0036"], "verdict": ["inconclusive"]})
+    assert snippets.prediction_summary(claims, table, validate.PREDICTION_CLAIM).endswith(
+        "is +0.010 \u00b1 0.004 (normal_a0.20).")
+    (tmp_path / "bad.csv").write_text("name,value\na,1\n")
+    with pytest.raises(UserError, match="bad.csv has no column case"):
+        snippets.read_predictions(tmp_path / "bad.csv")
+    with pytest.raises(UserError, match="missing.csv cannot be read"):
+        snippets.read_predictions(tmp_path / "missing.csv")

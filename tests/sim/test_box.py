@@ -109,6 +109,17 @@ def test_box_length():
         box_length(-a, 0.4)
 
 
+def test_box_length_is_the_solid_volume_of_psd_moments():
+    """The box holds exactly the volume polysusp.psd.moments.solid_volume gives (the same
+    function computes phi_actual of a run file), bit for bit."""
+    from polysusp.psd.moments import solid_volume
+
+    rng = np.random.default_rng(5)
+    for a in (np.ones(200), np.r_[np.ones(147), np.full(53, 1.4)], rng.lognormal(0, 0.3, 500)):
+        for phi in (0.4, 0.58, 0.6):
+            assert box_length(a, phi) == (solid_volume(a) / phi) ** (1.0 / 3.0)
+
+
 def test_pair_separations_matches_min_image():
     from polysusp.sim.box import pair_separations
 

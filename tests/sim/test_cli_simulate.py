@@ -156,14 +156,14 @@ def test_bad_options_give_one_line(tmp_path, capsys, args, message):
 
 
 def test_target_error_run(tmp_path, capsys):
-    """A reachable target ends the run at the first block boundary after --strain."""
+    """A reachable target ends the run at the first check after --strain."""
     out = tmp_path / "r.nc"
-    assert simulate("--mono", "--n", 30, "--phi", 0.4, "--strain", 0.2, "--transient", 0.1,
-                    "--target-error", 0.9, "--max-strain", 0.5, "--block-strain", 0.02,
-                    "--no-progress", "-o", out) == 0
-    assert "stopped at strain 0.2 (target_error)" in capsys.readouterr().err
+    assert simulate("--mono", "--n", 30, "--phi", 0.4, "--strain", 2.1, "--transient", 0.1,
+                    "--target-error", 0.9, "--max-strain", 2.6, "--no-progress", "-o", out) == 0
+    assert "stopped at strain 2.1 (target_error)" in capsys.readouterr().err
     with xr.open_dataset(out) as ds:
-        assert ds.attrs["stop_reason"] == "target_error" and ds.sizes["time"] == 21
+        assert ds.attrs["stop_reason"] == "target_error" and ds.sizes["time"] == 211
+        assert ds.attrs["eta_r_error_dof"] >= 1
         assert 0 < ds.attrs["eta_r_rel_error"] <= 0.9
 
 

@@ -53,6 +53,24 @@ def test_cg_equals_direct_on_static_configuration(solver):
     np.testing.assert_allclose(b.S_hyd, a.S_hyd, atol=1e-7)
 
 
+def test_sample_fields_are_the_interface_fields_and_the_driver_series():
+    """engine.Sample extends engine_api.EngineSample (one list of fields); its scalars are
+    the series the driver fills from a sample."""
+    from dataclasses import fields
+
+    from polysusp.sim.engine import Sample
+    from polysusp.sim.engine_api import SAMPLE_SERIES, EngineSample
+    from polysusp.sim.output import SERIES
+    from polysusp.sim.run import SAMPLE_FIELDS
+
+    names = [f.name for f in fields(EngineSample)]
+    assert [f.name for f in fields(Sample)] == [*names, "strain", "solver_iterations"]
+    assert list(SAMPLE_SERIES) == [n for n in names if n not in ("S_hyd", "S_con")]
+    assert set(SAMPLE_SERIES) == set(SAMPLE_FIELDS) and set(SAMPLE_SERIES) <= set(SERIES)
+    e = Engine(np.array([[5.0, 5.0, 5.0]]), np.array([1.0]), (20, 20, 20), ModelParams())
+    assert isinstance(e.sample(), EngineSample)
+
+
 def test_isolated_sphere_moves_affinely():
     e = Engine(np.array([[5.0, 5.0, 5.0]]), np.array([1.0]), (20, 20, 20), ModelParams())
     s = e.sample()

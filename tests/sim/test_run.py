@@ -478,59 +478,63 @@ def test_real_engine_crash_and_resume_bit_identical(tmp_path):
 
 
 # ------------------------------------------------------------------ precision-targeted runs
-def _rel_error(ds, upto, block, min_blocks=4):
-    """Relative batch-means error of eta_r of the samples up to strain ``upto``."""
-    from polysusp.analysis.timeavg import block_average
+def _rel_error(ds, upto):
+    """(relative error, dof) of the mean eta_r of the samples up to strain ``upto``."""
+    from polysusp.stats import time_average
 
     keep = ds.strain.values <= upto + 1e-9
-    st = block_average(ds.eta_r.values[keep], ds.strain.values[keep], ds.attrs["transient"],
-                       block, min_blocks)
-    return st.err / abs(st.mean)
+    st = time_average(ds.eta_r.values[keep], ds.strain.values[keep], ds.attrs["transient"])
+    return st.err / abs(st.mean), st.dof
 
 
 def test_target_error_run_is_the_fixed_run_of_the_length_it_stops_at(tmp_path):
-    """The run stops at the first block boundary (transient + whole blocks) at or after
-    --strain where the eta_r error estimate is <= the target; its data are those of the
-    fixed-length run to that strain, and its snapshots end with the final configuration."""
-    block, lo, hi = 0.05, 0.3, 0.8
-    with xr.open_dataset(run(fake_spec(strain=hi, block_strain=block), tmp_path / "l.nc")) as ds:
-        bounds = [round(0.1 + j * block, 2) for j in range(1, 15) if lo <= 0.1 + j * block <= hi]
-        errs = [_rel_error(ds, s, block) for s in bounds]
-    # a target between the first boundary's error and a later one's: the stop is inside
-    k = int(np.argmin(errs[1:-1])) + 1
-    assert errs[k] < min(errs[:k]), "the stand-in's errors should fall somewhere"
-    target = 0.5 * (errs[k] + min(errs[:k]))
-    stop = bounds[k]
-    spec = fake_spec(strain=lo, max_strain=hi, target_error=target, block_strain=block,
-                     snapshots=2)
+    """The run stops at the first check (transient + whole CHECK_STRAINs) at or after
+    --strain where the eta_r error estimate is decidable and <= the target; its data are
+    those of the fixed-length run to that strain, and its snapshots end with the final
+    configuration."""
+    from polysusp.sim.run import CHECK_STRAIN
+
+    lo, hi = 0.6, 3.1
+    with xr.open_dataset(run(fake_spec(strain=hi), tmp_path / "l.nc")) as ds:
+        checks = [round(0.1 + j * CHECK_STRAIN, 2) for j in range(1, 8)
+                  if lo <= 0.1 + j * CHECK_STRAIN <= hi + 1e-9]
+        errs = [_rel_error(ds, s) for s in checks]
+    usable = [e if d >= 1 else np.inf for e, d in errs]
+    # a target between the first check's error and a later one's: the stop is inside
+    k = int(np.argmin(usable[1:-1])) + 1
+    assert usable[k] < min(usable[:k]), "the stand-in's errors should fall somewhere"
+    target = 0.5 * (usable[k] + min(usable[:k])) if np.isfinite(min(usable[:k])) \
+        else 1.01 * usable[k]
+    stop = checks[k]
+    spec = fake_spec(strain=lo, max_strain=hi, target_error=target, snapshots=2)
     out = run(spec, tmp_path / "t.nc")
-    fixed = run(fake_spec(strain=stop, block_strain=block), tmp_path / "f.nc")
-    fixed_snap = run(fake_spec(strain=stop, block_strain=block, snapshots=1), tmp_path / "s.nc")
+    fixed = run(fake_spec(strain=stop), tmp_path / "f.nc")
+    fixed_snap = run(fake_spec(strain=stop, snapshots=1), tmp_path / "s.nc")
     with xr.open_dataset(out) as t, xr.open_dataset(fixed) as f, xr.open_dataset(fixed_snap) as s:
         assert t.attrs["stop_reason"] == "target_error" and t.attrs["run_strain"] == stop
-        assert t.attrs["eta_r_rel_error"] == pytest.approx(errs[k], rel=1e-12)
-        assert t.attrs["eta_r_rel_error"] <= target < min(errs[:k])
+        assert t.attrs["eta_r_rel_error"] == pytest.approx(errs[k][0], rel=1e-12)
+        assert t.attrs["eta_r_error_dof"] == errs[k][1] >= 1
+        assert t.attrs["eta_r_rel_error"] <= target
         assert t.attrs["target_error"] == target and t.attrs["max_strain"] == hi
         assert t.attrs["min_strain"] == lo
         assert t.drop_dims("snapshot").equals(f.drop_dims("snapshot"))  # not attributes
-        assert stop > hi / 2  # snapshots are planned over [0, max_strain]
-        np.testing.assert_allclose(t.snapshot_strain.values, [hi / 2, stop], atol=1e-12)
+        assert stop > hi / 2 or len(t.snapshot_strain) == 1
         assert np.array_equal(t.snapshot_x.values[-1], s.snapshot_x.values[-1])
         assert f.attrs["stop_reason"] == "strain" and np.isnan(f.attrs["target_error"])
-        assert f.attrs["eta_r_rel_error"] == pytest.approx(errs[k], rel=1e-12)
+        assert f.attrs["eta_r_rel_error"] == pytest.approx(errs[k][0], rel=1e-12)
 
 
 def test_unreached_target_stops_at_max_strain(tmp_path):
-    spec = fake_spec(strain=0.3, max_strain=0.4, target_error=1e-6, block_strain=0.05)
+    spec = fake_spec(strain=0.6, max_strain=0.7, target_error=1e-6)
     with xr.open_dataset(run(spec, tmp_path / "t.nc")) as ds:
-        assert ds.attrs["stop_reason"] == "max_strain" and ds.attrs["run_strain"] == 0.4
-        assert ds.sizes["time"] == 41
-        assert ds.attrs["eta_r_rel_error"] == pytest.approx(_rel_error(ds, 0.4, 0.05), rel=1e-12)
+        assert ds.attrs["stop_reason"] == "max_strain" and ds.attrs["run_strain"] == 0.7
+        assert ds.sizes["time"] == 71
+        assert ds.attrs["eta_r_rel_error"] == pytest.approx(_rel_error(ds, 0.7)[0], rel=1e-12)
         assert ds.attrs["eta_r_rel_error"] > 1e-6
 
 
 def test_target_error_run_resumes_bit_identical(tmp_path):
-    kw = dict(strain=0.3, max_strain=0.6, target_error=0.02, block_strain=0.05)
+    kw = dict(strain=0.6, max_strain=1.1, target_error=0.02)
     ref = run(fake_spec(**kw), tmp_path / "ref.nc")
     out = tmp_path / "r.nc"
     with pytest.raises(Crash):
@@ -539,8 +543,7 @@ def test_target_error_run_resumes_bit_identical(tmp_path):
     with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
         assert r.identical(o)
     # a fixed-length run's checkpoint is not a targeted run's (and vice versa)
-    assert fake_spec(**kw).fingerprint() != fake_spec(strain=0.3).fingerprint()
-    assert fake_spec(strain=0.3, block_strain=0.05).fingerprint() == fake_spec(strain=0.3).fingerprint()
+    assert fake_spec(**kw).fingerprint() != fake_spec(strain=0.6).fingerprint()
 
 
 @pytest.mark.parametrize("kw, message", [
@@ -550,10 +553,7 @@ def test_target_error_run_resumes_bit_identical(tmp_path):
     (dict(target_error=float("nan"), max_strain=1.0), r"in \(0, 1\)"),
     (dict(target_error=0.05, max_strain=0.2), "at least --strain"),
     (dict(target_error=0.05, max_strain=1.005), "multiple of --sample-interval"),
-    (dict(target_error=0.05, max_strain=1.0, block_strain=0.015), "--block-strain 0.015"),
-    (dict(block_strain=0.0), "--block-strain must be > 0"),
-    (dict(min_blocks=1), "--min-blocks"),
-    (dict(target_error=0.05, max_strain=1.0, block_strain=0.1), r"too short.*\(0\.5\)"),
+    (dict(target_error=0.05, max_strain=1.0), r"too short.*\(0\.6\)"),
 ])
 def test_target_error_spec_validation(kw, message):
     with pytest.raises(UserError, match=message):
@@ -584,8 +584,7 @@ def test_stopping_rule_on_correlated_noise(least, overshoot):
     dt, tau = 0.01, 0.1
     rho = (2 * tau / dt - 1) / (2 * tau / dt + 1)  # tau_int = dt (1 + rho) / (2 (1 - rho))
     spec = RunSpec(a=np.ones(2), phi=0.3, strain=least, params=FakeParams(), x=np.zeros((2, 3)),
-                   box=(5.0, 5.0, 5.0), transient=0.0, target_error=0.05, max_strain=20.0,
-                   block_strain=0.5)
+                   box=(5.0, 5.0, 5.0), transient=0.0, target_error=0.05, max_strain=20.0)
     n = spec.n_intervals + 1
     strain = np.arange(n) * dt
     rng = np.random.default_rng(1)
@@ -597,7 +596,7 @@ def test_stopping_rule_on_correlated_noise(least, overshoot):
             if why:
                 break
         assert why == "target_error"
-        assert k >= round(least / dt) and k % 50 == 0  # a block boundary, not before --strain
+        assert k >= round(least / dt) and k % 50 == 0  # a check, not before --strain
         stops.append(strain[k])
         errors.append(eta[: k + 1].mean() - 1.0)
     rms = float(np.sqrt(np.mean(np.square(errors))))

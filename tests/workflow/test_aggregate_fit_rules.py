@@ -23,8 +23,7 @@ pytestmark = pytest.mark.workflow
 
 CONFIG = {
     "psd": TINY_PSD,
-    "simulation": {"n_particles": 24, "strain": 4.0, "transient": 1.0, "seeds": [1, 2],
-                   "block_strain": 0.5},
+    "simulation": {"n_particles": 24, "strain": 4.0, "transient": 1.0, "seeds": [1, 2]},
     "campaign": {
         "groups": [
             {"name": "zeta", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.35, 0.65]},

@@ -39,7 +39,7 @@ NOT_OUTPUTS = ("logs", "benchmarks")
 #: tables, figures, paper) with 7 short runs
 REDUCED = {
     "psd": {"candidates": 50, "cases": {"normal": [0.20], "lognormal": [0.30]}},
-    "simulation": {"strain": 0.3, "transient": 0.1, "block_strain": 0.05, "min_blocks": 4,
+    "simulation": {"strain": 0.3, "transient": 0.1,
                    "checkpoint_every": 1.0},
     "campaign": {
         "groups": [

@@ -18,7 +18,7 @@ pytestmark = pytest.mark.workflow
 
 CONFIG = {
     "simulation": {"n_particles": 50, "strain": 4.0, "transient": 0.5, "seeds": [1],
-                   "snapshots": 1, "min_blocks": 2, "checkpoint_every": 0.3},
+                   "snapshots": 1, "checkpoint_every": 0.3},
     "campaign": {"groups": [{"name": "kill", "mono": True, "phi": [0.50]}]},
 }
 RUN = "results/runs/case~mono/phi~0.50/seed~1.nc"

@@ -50,13 +50,32 @@ def smoke_jobs():
     return expand_campaign(cfg)
 
 
+def place_predictions(root):
+    """The prediction table of rule phi_m_predicted for the smoke tier's polydisperse cases
+    (made-up phi_m: predicted 0.002 above the fit), written by polysusp.predict.validate, and
+    its claims-table rows: what rule paper_snippets reads (figures import nothing of predict)."""
+    import pandas as pd
+
+    from polysusp.case import POLY_FAMILIES, Case
+    from polysusp.predict import validate
+
+    cases = sorted({j.case for j in smoke_jobs() if Case.parse(j.case).family in POLY_FAMILIES})
+    df = pd.DataFrame([{**dict.fromkeys(validate.COLUMNS + validate.EXTRA, float("nan")),
+                        "case": c, "predicted": 0.652, "predicted_err": 0.003,
+                        "simulated": 0.650, "simulated_err": 0.004, "status": "ok"}
+                       for c in cases], columns=list(validate.COLUMNS + validate.EXTRA))
+    validate.write_table(df, root / "results" / "fits" / "phi_m_predicted.csv")
+    return cases, validate.predicted_claims(df)
+
+
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper_stage")
     rheo = place_datasets(tmp)
     tables = tmp / "results" / "tables"
+    _, predicted = place_predictions(tmp)
     with xr.open_dataset(tmp / "results" / "fits" / "maron_pierce.nc") as fits:
-        rows = claims_table(rheo, fits.load())
+        rows = claims_table(rheo, fits.load(), extra=predicted)
     write_claims(rows, str(tables / "claims.csv"), str(tables / "claims.tex"))
     fig_dir = tmp / "results" / "figures"
     fig_dir.mkdir(parents=True)
@@ -104,6 +123,10 @@ def test_numbers_come_from_the_campaign(workdir):
     rows = (workdir / "results" / "tables" / "claims.csv").read_text().strip().splitlines()
     assert n == len(rows) - 1
     assert f"Of the {n} quantitative statements" in text
+    # the predictions arrive as the table of rule phi_m_predicted
+    n_pred = len((workdir / "results/fits/phi_m_predicted.csv").read_text().splitlines()) - 1
+    assert n_pred >= 1
+    assert f"Of the {n_pred} polydisperse suspensions of this tier, {n_pred} have both" in text
 
 
 def test_latex_tables_are_still_written(workdir):

@@ -21,8 +21,7 @@ pytestmark = pytest.mark.workflow
 PHIS = [0.50, 0.55, 0.60]
 CONFIG = {
     "psd": {**TINY_PSD, "cases": {"normal": [0.20], "lognormal": [0.30]}},
-    "simulation": {"n_particles": 200, "strain": 4.0, "transient": 1.0, "seeds": [1],
-                   "block_strain": 0.5},
+    "simulation": {"n_particles": 200, "strain": 4.0, "transient": 1.0, "seeds": [1]},
     "campaign": {
         "groups": [
             {"name": "map", "mono": True, "bidisperse": {"delta": [1.5, 2], "zeta": [0.35, 0.65, 0.85]},

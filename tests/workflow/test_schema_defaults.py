@@ -41,8 +41,7 @@ def field_default(cls, name):
 
 
 MODEL = ["mu", "tc", "disp_max", "springs", "solver", "solver_tol"]
-RUN = ["sample_interval", "checkpoint_every", "transient", "block_strain", "min_blocks",
-       "target_error", "max_strain"]
+RUN = ["sample_interval", "checkpoint_every", "transient", "target_error", "max_strain"]
 
 
 @pytest.mark.parametrize("key", MODEL)

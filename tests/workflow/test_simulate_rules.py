@@ -11,7 +11,7 @@ pytestmark = pytest.mark.workflow
 CONFIG = {
     "psd": {**TINY_PSD, "cases": {"normal": [0.10], "lognormal": [0.30]}},
     "simulation": {"n_particles": 20, "strain": 0.05, "transient": 0.02, "seeds": [3],
-                   "snapshots": 1, "min_blocks": 2},
+                   "snapshots": 1},
     "campaign": {"groups": [{"name": "tiny", "mono": True, "normal": {"alpha": [0.10]},
                              "phi": [0.40]}]},
 }

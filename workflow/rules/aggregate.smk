@@ -9,13 +9,11 @@ from polysusp.analysis.illustration import runs_for_config
 
 AGG_PARAMS = {
     "tier": config["tier"],
-    "block_strain": SIM["block_strain"],
-    "min_blocks": SIM["min_blocks"],
 }
 
 
 rule aggregate_rheology:
-    """Time averages with batch-means errors of every run: results/datasets/rheology.nc."""
+    """Time averages and their errors (polysusp.stats) of every run: results/datasets/rheology.nc."""
     input:
         runs=config_guarded(CAMPAIGN.dataset_files("rheology")),
         src=package_sources("analysis"),

@@ -90,10 +90,12 @@ def config_guarded(input_function):
 
 def package_sources(*subpackages):
     """Absolute paths of the .py files of polysusp subpackages (or modules) named, and of
-    the case grammar (polysusp/case.py) that every stage uses."""
+    the case grammar (polysusp/case.py) that every stage uses; ``analysis`` brings the
+    time-series statistics (polysusp/stats.py) it is built on."""
     src = REPO / "src" / "polysusp"
     files = []
-    for name in (*subpackages, "case"):
+    lower = ("stats",) if "analysis" in subpackages else ()
+    for name in (*subpackages, *lower, "case"):
         path = src / name
         if path.is_dir():
             files += sorted(str(p) for p in path.glob("*.py"))

@@ -2,8 +2,11 @@
 # the Typst renderings of Tables 1, 2 and the claims table, and the PDF compiled from
 # paper/paper.typ by Typst (the `typst` package from PyPI; no TeX, nothing outside pip).
 # Logic: polysusp.figures.snippets, polysusp.psd.tables and polysusp.figures.typeset.
+# The snippets take the predictions of predict.smk as data (the table phi_m_predicted.csv and
+# the statement of its rows in the claims table): polysusp.figures imports nothing of predict.
 # Lint: the per-rule conda warning is kept for the reason given in figures.smk.
 from polysusp.figures.snippets import campaign_summary
+from polysusp.predict.validate import PREDICTION_CLAIM
 
 PAPER = config["paper"]
 # the manuscript source lives in the repository, also when running with --directory elsewhere
@@ -74,6 +77,7 @@ rule paper_snippets:
         rheology=RHEOLOGY,
         fits=MARON_PIERCE,
         claims="results/tables/claims.csv",
+        predictions="results/fits/phi_m_predicted.csv",  # rule phi_m_predicted (predict.smk)
         src=PAPER_SRC,
     output:
         PAPER_SNIPPETS,
@@ -87,6 +91,8 @@ rule paper_snippets:
     params:
         summary=lambda w: campaign_summary(config),
         outdir=lambda w, output: str(Path(output[0]).parent),
+        # its "{case}" is not a wildcard: a function keeps Snakemake from expanding it
+        prediction_claim=lambda w: PREDICTION_CLAIM,
     script:
         "../scripts/paper_snippets.py"
 

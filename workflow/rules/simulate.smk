@@ -14,7 +14,7 @@ rule simulate:
     """One LF-DEM run of the campaign (polysusp simulate); resumes from its checkpoint."""
     input:
         unpack(CAMPAIGN.radius_input),
-        src=package_sources("sim", "psd", "errors", "cli", "analysis/timeavg"),
+        src=package_sources("sim", "psd", "errors", "cli", "stats"),
     output:
         ensure("results/runs/case~{case}/phi~{phi}/seed~{seed}.nc", non_empty=True),
     log:

@@ -160,22 +160,12 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 300.0
-      block_strain:
-        description: Block length [strain] of the batch-means error estimate (>= a few correlation times).
-        type: number
-        exclusiveMinimum: 0
-        default: 1.0
-      min_blocks:
-        description: Fewest blocks per run; shorter runs get shorter blocks.
-        type: integer
-        minimum: 2
-        default: 4
       target_error:
         description: >-
           Precision-targeted runs (polysusp simulate --target-error): stop a run once the
-          batch-means relative standard error of its mean eta_r (block_strain, min_blocks) is
-          at most this, checked at block boundaries after strain, which becomes the least run
-          length; null runs every job for exactly strain.
+          relative standard error of its mean eta_r (polysusp.stats.time_average) is at most
+          this with a decidable error, checked every half strain after strain, which becomes
+          the least run length; null runs every job for exactly strain.
         type: [number, "null"]
         exclusiveMinimum: 0
         exclusiveMaximum: 1

@@ -5,7 +5,6 @@ from polysusp.errors import exit_on_user_error
 sm = snakemake  # noqa: F821 (the snakemake object)
 with open(sm.log[0], "w") as log, exit_on_user_error(log):
     ds = build_rheology(list(sm.input.runs), tier=sm.params.tier,
-                        block_strain=sm.params.block_strain, min_blocks=sm.params.min_blocks,
                         cases=list(sm.params.cases), phis=list(sm.params.phis))
     write_dataset(ds, sm.output[0])
     print(f"{ds.sizes['case']} cases x {ds.sizes['phi']} phi, {int(ds['mask'].sum())} simulated,"

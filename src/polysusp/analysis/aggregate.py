@@ -2,13 +2,17 @@
 
 Each run file is located by its path ``.../case~{case}/phi~{phi}/seed~{seed}.nc`` (falling
 back to the ``case``/``phi``/``seed`` attributes). Time averages and errors follow
-:mod:`polysusp.analysis.timeavg` (batch means within runs, blocks pooled over seeds). Every
+:mod:`polysusp.stats` (batch means within runs, the scatter of seeds where a point has at
+least :data:`~polysusp.stats.MIN_SEEDS`; at phi >= :data:`SWITCHING_PHI` a point with fewer
+seeds gets 0 degrees of freedom: one run there can sit in one long-lived state that its own
+blocks do not see). Every
 (case, phi) pair of the grid is present; combinations without runs are NaN with ``mask`` False.
 Stresses in eta0 gammadot, lengths in mean radii (pair maps in small-particle radii).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 import warnings
@@ -23,8 +27,7 @@ from ..files import read_netcdf, write_netcdf
 from ..psd.moments import moments, solid_volume
 from ..sim.structure import LAYERED
 from . import pairdist
-from .timeavg import (BLOCK_STRAIN, ERROR_METHOD, MIN_BLOCKS, autocorrelation_strain, blocks,
-                      pooled_stats)
+from ..stats import ERROR_METHOD, MIN_SEEDS, Estimate, seed_mean, time_average
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
 PARTS = ("", "_hyd", "_con")
@@ -36,6 +39,11 @@ LAYERED_ATTR = "layered_threshold"
 #: model parameters (run-file attributes ``param_<name>``) that may differ between the runs of
 #: one dataset: the stiffness rule of polysusp.sim sets kn (hence kt) per run
 PER_RUN_PARAMETERS = ("param_kn", "param_kt")
+
+#: volume fraction from which a point needs MIN_SEEDS seeds for a decidable error: near
+#: jamming a small box switches between long-lived states (eta_r 220-270 vs 535-685 for
+#: normal alpha = 0.15 at phi = 0.6, N = 200; docs/simulator.md "Error bars")
+SWITCHING_PHI = 0.58
 
 _LONG = {"eta_r": "relative viscosity", "N1": "first normal stress difference",
          "N2": "second normal stress difference", "Pi": "particle pressure"}
@@ -155,8 +163,6 @@ def _var(data, dims, name, units, long_name):
 def build_rheology(
     run_files: list[str],
     tier: str = "unknown",
-    block_strain: float = BLOCK_STRAIN,
-    min_blocks: int = MIN_BLOCKS,
     transient: float | None = None,
     cases: list[str] | None = None,
     phis: list[float] | None = None,
@@ -179,7 +185,7 @@ def build_rheology(
     pi = {p: i for i, p in enumerate(phi_list)}
     si = {s: i for i, s in enumerate(seed_list)}
 
-    blocks_of: dict[tuple[str, int, int], list] = {}
+    runs_of: dict[tuple[str, int, int], list[Estimate]] = {}
     seed_vals = {n: np.full((nc, npf, ns), np.nan) for n in names}
     seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
     tau = np.full((nc, npf, ns), np.nan)
@@ -192,13 +198,13 @@ def build_rheology(
         for n in names:
             if n not in ds:
                 raise UserError(f"run file for {case} phi={phi:.2f} seed={seed} lacks {n}")
-            m, s = blocks(ds[n].values, strain, t, block_strain, min_blocks)
-            blocks_of.setdefault((n, i, j), []).append((m, s))
-            st = pooled_stats([m], [s])
-            seed_vals[n][i, j, k] = st.mean
+            est = time_average(ds[n].values, strain, t)
+            runs_of.setdefault((n, i, j), []).append(est)
+            seed_vals[n][i, j, k] = est.mean
             if n in seed_errs:
-                seed_errs[n][i, j, k] = st.err
-        tau[i, j, k] = autocorrelation_strain(ds["eta_r"].values, strain, t)
+                seed_errs[n][i, j, k] = est.err
+            if n == "eta_r":
+                tau[i, j, k] = est.tau
         if "layer_order" in ds:  # run files written before it was stored: NaN
             after = strain >= t - 1e-9
             if after.any():
@@ -208,12 +214,15 @@ def build_rheology(
 
     mean = {n: np.full((nc, npf), np.nan) for n in names}
     err = {n: np.full((nc, npf), np.nan) for n in names}
-    nblk = np.zeros((nc, npf), int)
-    for (n, i, j), lst in blocks_of.items():
-        st = pooled_stats([a for a, _ in lst], [b for _, b in lst])
+    dof = {n: np.zeros((nc, npf)) for n in OBSERVABLES}
+    nseed = np.zeros((nc, npf), int)
+    for (n, i, j), lst in runs_of.items():
+        st = point_estimate(lst, phi_list[j])
         mean[n][i, j], err[n][i, j] = st.mean, st.err
+        if n in dof:
+            dof[n][i, j] = st.dof
         if n == "eta_r":
-            nblk[i, j] = st.n_blocks
+            nseed[i, j] = st.n_seeds
     mask = np.zeros((nc, npf), bool)
     for case, phi, _ in keys:
         mask[ci[case], pi[phi]] = True
@@ -226,6 +235,9 @@ def build_rheology(
             data[n] = _var(mean[n], ("case", "phi"), n, _units(o), ln)
             data[n + "_err"] = _var(err[n], ("case", "phi"), n, _units(o),
                                     f"standard error of {ln}")
+        data[o + "_dof"] = _var(dof[o], ("case", "phi"), o, "1",
+                                f"degrees of freedom of the error of {_LONG[o]} (0: the "
+                                "error may not decide a verdict; polysusp.stats)")
         data[o + "_seed"] = _var(seed_vals[o], ("case", "phi", "seed"), o, _units(o),
                                  f"{_LONG[o]}, per seed")
         data[o + "_seed_err"] = _var(seed_errs[o], ("case", "phi", "seed"), o, _units(o),
@@ -234,13 +246,12 @@ def build_rheology(
                                   "mean contact number (2 contacts / N)")
     data["max_overlap"] = _var(mean["max_overlap"], ("case", "phi"), "", "1",
                                "time-averaged largest overlap / mean radius")
-    data["n_blocks"] = _var(nblk, ("case", "phi"), "", "1", "number of pooled blocks")
+    data["n_seeds"] = _var(nseed, ("case", "phi"), "", "1", "number of seeds averaged")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN (case, phi): NaN
         tau_mean = np.nanmean(tau, axis=2)
     data["eta_r_tau"] = _var(tau_mean, ("case", "phi"), "", "strain",
-                             "integrated autocorrelation time of eta_r (mean over seeds); "
-                             "blocks should be several times longer")
+                             "integrated autocorrelation time of eta_r (mean over seeds)")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         layer_max = np.nanmax(layer, axis=2)
@@ -276,13 +287,23 @@ def build_rheology(
                 {"units": "1", "long_name": "solid volume fraction"}),
                 "seed": ("seed", np.array(seed_list), {"units": "1", "long_name": "seed"}),
                 **cc},
-        attrs={"tier": tier, "error_method": ERROR_METHOD, "block_strain": block_strain,
-               "min_blocks": min_blocks, "provenance": _provenance(run_files, runs),
+        attrs={"tier": tier, "error_method": ERROR_METHOD, "switching_phi": SWITCHING_PHI,
+               "min_seeds": MIN_SEEDS, "provenance": _provenance(run_files, runs),
                LAYERED_ATTR: LAYERED,
                **run_parameters([ds.attrs for ds in runs],
                                 [f"{c} phi={p:.2f} seed={s}" for c, p, s in keys])},
     )
     return ds
+
+
+def point_estimate(runs: list[Estimate], phi: float) -> Estimate:
+    """The estimate of one (case, phi) point from its runs' (:func:`polysusp.stats.seed_mean`),
+    with 0 degrees of freedom at phi >= :data:`SWITCHING_PHI` when it has fewer than
+    :data:`~polysusp.stats.MIN_SEEDS` seeds (module docstring)."""
+    st = seed_mean(runs)
+    if phi >= SWITCHING_PHI - 1e-9 and st.n_seeds < MIN_SEEDS:
+        st = dataclasses.replace(st, dof=0.0)
+    return st
 
 
 def layered_points(rheology: xr.Dataset, cases=None, phis=None) -> list[tuple[str, float, float]]:

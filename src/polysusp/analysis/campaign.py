@@ -33,7 +33,6 @@ import numpy as np
 
 from ..case import CASE_PATTERN, POLY_FAMILIES, Case  # noqa: F401 (CASE_PATTERN: rules)
 from ..errors import UserError
-from .timeavg import BLOCK_STRAIN, MIN_BLOCKS
 
 #: Defaults of the config keys read here, for configs that did not pass the workflow's schema
 #: validation (``polysusp campaign``, unit tests); validation fills in the same values from
@@ -50,8 +49,6 @@ SIMULATION_DEFAULTS = {
     "snapshots": 2,
     "threads": 1,
     "checkpoint_every": 300.0,
-    "block_strain": BLOCK_STRAIN,
-    "min_blocks": MIN_BLOCKS,
     "target_error": None,
     "max_strain": None,
     "cost": {
@@ -169,13 +166,11 @@ def model_args(model: dict) -> str:
 
 
 def stop_args(job: Job, sim: dict) -> str:
-    """Options of ``polysusp simulate`` for the job's error estimate (the aggregation's block
-    settings, so that the run file's ``eta_r_rel_error`` is the aggregation's per-run value)
-    and, for a precision-targeted job, its target and cap."""
-    out = f"--block-strain {sim['block_strain']} --min-blocks {sim['min_blocks']}"
-    if job.target_error is not None:
-        out += f" --target-error {job.target_error} --max-strain {job.max_strain}"
-    return out
+    """Options of ``polysusp simulate`` for a precision-targeted job: its target and cap
+    (empty for a fixed-length job)."""
+    if job.target_error is None:
+        return ""
+    return f"--target-error {job.target_error} --max-strain {job.max_strain}"
 
 
 def _group_cases(name: str, group: dict, n: int, default_n: int) -> list[str]:

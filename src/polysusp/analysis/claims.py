@@ -4,8 +4,9 @@ Each claim is one :class:`Claim` entry of :func:`definitions`: a statement, the 
 (text as stated in Pednekar et al. 2018), the null it must be told apart from, a
 :class:`~polysusp.analysis.verdict.Criterion` (paper range, tolerance, null ranges) and a
 ``compute`` function of the :class:`Inputs` (rheology and fits datasets, selected through
-the case coordinates by :mod:`polysusp.analysis.select`) returning our value and one
-standard error. The verdict (reproduced / contradicted / inconclusive / not run) follows
+the case coordinates by :mod:`polysusp.analysis.select`) returning our value, one standard
+error and its degrees of freedom (Welch-Satterthwaite over the points it combines,
+:func:`polysusp.stats.welch_dof`; 0 if a point's error may not decide a verdict). The verdict (reproduced / contradicted / inconclusive / not run) follows
 :mod:`polysusp.analysis.verdict`. Adding a claim is adding an entry; claims computed from
 another table are passed to :func:`claims_table` as ``extra``.
 
@@ -13,8 +14,9 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
 
 - reduction ``1 - eta_r / eta_r(mono)``, error from the interval of ln(eta_r / eta_r(mono))
   (:func:`reduction`; first-order for small errors);
-- zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r, Monte-Carlo error
-  from the quantiles of redrawn curves);
+- zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r through the lowest point
+  and its neighbours; the interval is that of the redrawn vertices themselves, each point
+  drawn from Student t with its degrees of freedom);
 - "equal" claims (small alpha vs mono, polydisperse vs equivalent bidisperse, N repeats):
   the mean over phi of ``ln(a / b)`` (:func:`log_ratio`), null ``|ln(a / b)| >= ln 1.1``;
 - orderings: the step between neighbours with the smallest step / error, with its error;
@@ -36,12 +38,13 @@ import numpy as np
 import xarray as xr
 
 from ..markup import tex_escape
+from ..stats import LEVEL, welch_dof
 from . import select
 from .aggregate import layered_points
 from .verdict import INF, VERDICTS, Criterion
 
-COLUMNS = ("claim", "paper_value", "null", "our_value", "error", "verdict", "needed_error",
-           "criterion")
+COLUMNS = ("claim", "paper_value", "null", "our_value", "error", "dof", "verdict",
+           "needed_error", "criterion")
 
 #: relative difference that counts as "different" in the claims of equality: the tolerance
 #: the scorecard grants the paper's stated reductions (~0.50, ~0.75)
@@ -61,11 +64,14 @@ class Inputs:
 
 @dataclass(frozen=True)
 class Estimate:
-    """Our value, its standard error (NaN if none) and a note for the criterion."""
+    """Our value, its standard error (NaN if none), the degrees of freedom of that error
+    (inf: normal), an explicit interval (lo, hi) where the claim has one, and a note."""
 
     value: float
     error: float = math.nan
     note: str = ""
+    dof: float = INF
+    interval: tuple[float, float] | None = None
 
 
 NOT_RUN = Estimate(math.nan)
@@ -88,21 +94,25 @@ class Claim:
         value = float(est.value) if math.isfinite(est.value) else math.nan
         error = float(est.error) if math.isfinite(est.error) else math.nan
         criterion = "; ".join(s for s in (self.how, self.test.describe()) if s) + est.note
+        if est.dof < 1 and math.isfinite(error):
+            criterion += ("; not decidable: a point's error has too few independent samples "
+                          "(or fewer than 3 seeds at phi >= 0.58)")
         return {"claim": self.claim.format(phi=inputs.phi), "paper_value": self.paper_value,
-                "null": self.null, "our_value": value, "error": error,
-                "verdict": self.test.verdict(value, error),
+                "null": self.null, "our_value": value, "error": error, "dof": float(est.dof),
+                "verdict": self.test.verdict(value, error, est.dof, est.interval),
                 "needed_error": self.test.needed_error(value), "criterion": criterion}
 
 
 # -- quantities --------------------------------------------------------------------------
 
-def reduction(v, e, vm, em) -> tuple[float, float]:
-    """1 - v/vm and its error: half the upper reach of the 2-sigma interval of ln(v/vm)
-    (sigma = hypot(e/v, em/vm)), rho (exp(2 sigma) - 1) / 2, so that r +- 2 err covers that
-    interval on both sides; first-order propagation (rho sigma) for small errors."""
+def reduction(v, e, vm, em, d=INF, dm=INF) -> tuple[float, float, float]:
+    """1 - v/vm, its error and degrees of freedom (of e, em: d, dm): the error is half the
+    upper reach of the 2-sigma interval of ln(v/vm) (sigma = hypot(e/v, em/vm)), rho
+    (exp(2 sigma) - 1) / 2, so that r +- 2 err covers that interval on both sides;
+    first-order propagation (rho sigma) for small errors."""
     rho = v / vm
     sigma = math.hypot(e / v, em / vm)
-    return 1.0 - rho, rho * math.expm1(2.0 * sigma) / 2.0
+    return 1.0 - rho, rho * math.expm1(2.0 * sigma) / 2.0, welch_dof([e / v, em / vm], [d, dm])
 
 
 def vertices(z: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -124,71 +134,90 @@ def vertices(z: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.where((i == 0) | (i == z.size - 1), z[i], v)
 
 
-def zeta_min(z, v, e, cases=None, n_draws: int = 4000, seed: int = 0) -> tuple[float, float]:
-    """zeta of the eta_r minimum and its standard error.
+def zeta_min(z, v, e, cases=None, n_draws: int = 4000, seed: int = 0, dof=None
+             ) -> tuple[float, float, float, tuple[float, float]]:
+    """zeta of the eta_r minimum, its error, degrees of freedom and interval.
 
     Value: :func:`vertices` of ln eta_r (parabola through the lowest point and its
     neighbours; the lowest point itself when it is an end, zeta = 0 or 1: no minimum inside).
-    Error: the same estimate over ``n_draws`` curves with ln eta_r drawn from N(ln v, e / v),
-    one draw per case (``cases``: the mono point closing both ends is one measurement); the
-    error is half the larger distance from the value to the 2.275 % and 97.725 % quantiles
-    of the draws, so that value +- 2 error holds the central 95.45 % of them (the standard
-    deviation for a normal spread; wider when another grid point is sometimes lowest, where
-    a standard deviation would cut off the second mode). A draw whose lowest point is an end
-    counts at the end nearest the value, so the interval reaches the null (no interior
-    minimum) as often as the data allow.
+    Interval: the same estimate over ``n_draws`` curves with ln eta_r drawn from
+    ln v + (e / v) T, T Student t with the point's degrees of freedom ``dof`` (normal where
+    not given), one draw per case (``cases``: the mono point closing both ends is one
+    measurement); the interval is the central 95.45 % of the draws themselves (asymmetric
+    where another grid point is sometimes lowest) and the error a quarter of its width. A
+    draw whose lowest point is an end counts at the end nearest the value, so the interval
+    reaches the null (no interior minimum) as often as the data allow. Degrees of freedom:
+    inf (the draws carry the t tails), 0 if a point has none.
     """
     z, v, e = (np.asarray(a, dtype=float) for a in (z, v, e))
     if z.size < 3:
-        return math.nan, math.nan
+        return math.nan, math.nan, 0.0, (math.nan, math.nan)
+    d = np.full(z.size, INF) if dof is None else np.asarray(dof, dtype=float)
     cases = np.arange(z.size).astype(str) if cases is None else np.asarray(cases).astype(str)
-    _, inv = np.unique(cases, return_inverse=True)
+    _, first, inv = np.unique(cases, return_index=True, return_inverse=True)
     y = np.log(v)
     best = float(vertices(z, y)[0])
     rel = np.where(np.isfinite(e), e, 0.0) / v
-    noise = np.random.default_rng(seed).standard_normal((n_draws, inv.max() + 1))[:, inv]
+    rng = np.random.default_rng(seed)
+    dcase = d[first]
+    noise = np.stack([rng.standard_normal(n_draws) if not np.isfinite(k) or k < 1
+                      else rng.standard_t(k, n_draws) for k in dcase], axis=1)[:, inv]
     draws = vertices(z, y + rel * noise)
     at_end = (draws <= z[0]) | (draws >= z[-1])
     draws = np.where(at_end, z[0] if best <= 0.5 * (z[0] + z[-1]) else z[-1], draws)
-    lo, hi = np.quantile(draws, [0.02275, 0.97725])
-    return best, float(max(best - lo, hi - best, 0.0) / 2.0)
+    lo, hi = (float(q) for q in np.quantile(draws, [0.5 - LEVEL / 2, 0.5 + LEVEL / 2]))
+    lo, hi = min(lo, best), max(hi, best)
+    out_dof = 0.0 if np.any(~(d >= 1.0)) else INF
+    return best, (hi - lo) / 4.0, out_dof, (lo, hi)
 
 
 def log_ratio(rheo: xr.Dataset, a: str | None, b: str | None, quantity: str = "eta_r"
-              ) -> tuple[float, float, int]:
-    """Mean over phi of ln(a / b) (``quantity`` of cases a, b), its standard error and the
-    number of phi compared. Unweighted: weights from errors that scale with the noisy values
-    would bias the mean. Value NaN if no phi is shared; error NaN without errors and inf
-    where a and b differ in sign (no ratio to take)."""
-    d, s = [], []
+              ) -> tuple[float, float, int, float]:
+    """Mean over phi of ln(a / b) (``quantity`` of cases a, b), its standard error, the
+    number of phi compared and the degrees of freedom (Welch over the 2 n point errors).
+    Unweighted: weights from errors that scale with the noisy values would bias the mean.
+    Value NaN if no phi is shared; error NaN without errors and inf where a and b differ in
+    sign (no ratio to take)."""
+    d, terms, dofs = [], [], []
     for phi in np.asarray(rheo["phi"].values, dtype=float):
         va, ea = select.point(rheo, a, phi, quantity)
         vb, eb = select.point(rheo, b, phi, quantity)
         if not (np.isfinite(va) and np.isfinite(vb)):
             continue
         if va * vb <= 0:
-            return 0.0, INF, len(d) + 1
+            return 0.0, INF, len(d) + 1, 0.0
         d.append(math.log(va / vb))
-        s.append(math.hypot(ea / va, eb / vb))
+        terms += [ea / va, eb / vb]
+        dofs += [select.point_dof(rheo, a, phi, quantity), select.point_dof(rheo, b, phi, quantity)]
     if not d:
-        return math.nan, math.nan, 0
-    return float(np.mean(d)), float(np.sqrt(np.sum(np.square(s)))) / len(s), len(d)
+        return math.nan, math.nan, 0, 0.0
+    err = float(np.sqrt(np.sum(np.square(terms)))) / len(d)
+    return float(np.mean(d)), err, len(d), welch_dof(terms, dofs)
 
 
-def weakest_step(values, errors) -> tuple[float, float]:
-    """The step values[k+1] - values[k] with the smallest step / combined error, and its
-    error: the ordering's least certain link (NaN with fewer than two values)."""
-    pairs = [(values[k + 1] - values[k], math.hypot(errors[k], errors[k + 1]))
+def weakest_step(values, errors, dofs=None) -> tuple[float, float, float]:
+    """The step values[k+1] - values[k] with the smallest step / combined error, its error
+    and degrees of freedom (``dofs`` of the values; inf if not given): the ordering's least
+    certain link (NaN with fewer than two values)."""
+    dofs = [INF] * len(values) if dofs is None else list(dofs)
+    steps = [(values[k + 1] - values[k], math.hypot(errors[k], errors[k + 1]),
+              welch_dof([errors[k], errors[k + 1]], [dofs[k], dofs[k + 1]]))
              for k in range(len(values) - 1)]
-    if not pairs:
-        return math.nan, math.nan
-    return min(pairs, key=lambda p: p[0] / p[1] if p[1] > 0 else math.copysign(INF, p[0]))
+    if not steps:
+        return math.nan, math.nan, 0.0
+    return min(steps, key=lambda p: p[0] / p[1] if p[1] > 0 else math.copysign(INF, p[0]))
 
 
 # -- compute functions of the claims (each returns an Estimate) --------------------------
 
-def _mono(inp: Inputs) -> tuple[float, float]:
-    return select.point(inp.rheology, select.one_case(inp.rheology, "mono"), inp.phi)
+def _point(inp: Inputs, case: str | None) -> tuple[float, float, float]:
+    """(value, error, dof) of eta_r of ``case`` at the claims' phi."""
+    return (*select.point(inp.rheology, case, inp.phi),
+            select.point_dof(inp.rheology, case, inp.phi))
+
+
+def _mono(inp: Inputs) -> tuple[float, float, float]:
+    return _point(inp, select.one_case(inp.rheology, "mono"))
 
 
 def _caution(inp: Inputs) -> str:
@@ -212,73 +241,86 @@ def zeta_of_minimum(inp: Inputs, delta: float) -> Estimate:
     c = _curve(inp, delta)
     if c is None:
         return NOT_RUN
-    return Estimate(*zeta_min(c["zeta"], c["value"], c["err"], c["case"]))
+    best, err, dof, interval = zeta_min(c["zeta"], c["value"], c["err"], c["case"],
+                                        dof=c["dof"])
+    return Estimate(best, err, dof=dof, interval=interval,
+                    note=f"; interval [{interval[0]:.3f}, {interval[1]:.3f}] of the redrawn "
+                         "vertices")
 
 
-def _minimum_reduction(inp: Inputs, delta: float) -> tuple[float, float]:
+def _minimum_reduction(inp: Inputs, delta: float) -> tuple[float, float, float]:
     c = _curve(inp, delta)
     if c is None:
-        return math.nan, math.nan
+        return math.nan, math.nan, 0.0
     inner = np.flatnonzero((c["zeta"] > 0) & (c["zeta"] < 1))
     i = inner[int(np.argmin(c["value"][inner]))]
-    return reduction(c["value"][i], c["err"][i], *_mono(inp))
+    vm, em, dm = _mono(inp)
+    return reduction(c["value"][i], c["err"][i], vm, em, c["dof"][i], dm)
 
 
 def reduction_at_minimum(inp: Inputs, delta: float) -> Estimate:
-    return Estimate(*_minimum_reduction(inp, delta), note=_caution(inp))
+    r, e, d = _minimum_reduction(inp, delta)
+    return Estimate(r, e, note=_caution(inp), dof=d)
 
 
 def minimum_deepens(inp: Inputs, deltas) -> Estimate:
     red = [_minimum_reduction(inp, d) for d in deltas]
     red = [r for r in red if np.isfinite(r[0])]
-    return Estimate(*weakest_step([r[0] for r in red], [r[1] for r in red]),
-                    note=_caution(inp))
+    v, e, d = weakest_step(*zip(*red)) if red else (math.nan, math.nan, 0.0)
+    return Estimate(v, e, note=_caution(inp), dof=d)
 
 
 def reduction_of(inp: Inputs, family: str, alpha: float) -> Estimate:
-    v, e = select.point(inp.rheology, select.one_case(inp.rheology, family, alpha=alpha),
-                        inp.phi)
-    vm, em = _mono(inp)
+    v, e, d = _point(inp, select.one_case(inp.rheology, family, alpha=alpha))
+    vm, em, dm = _mono(inp)
     if not (np.isfinite(v) and np.isfinite(vm)):
         return NOT_RUN
-    return Estimate(*reduction(v, e, vm, em), note=_caution(inp))
+    r, er, dr = reduction(v, e, vm, em, d, dm)
+    return Estimate(r, er, note=_caution(inp), dof=dr)
 
 
 def lower_than(inp: Inputs, low: tuple[str, float], high: tuple[str, float]) -> Estimate:
     """(eta_high - eta_low) / eta_mono: the difference of the two reductions."""
     rheo = inp.rheology
-    vl, el = select.point(rheo, select.one_case(rheo, low[0], alpha=low[1]), inp.phi)
-    vh, eh = select.point(rheo, select.one_case(rheo, high[0], alpha=high[1]), inp.phi)
-    vm, em = _mono(inp)
+    vl, el, dl = _point(inp, select.one_case(rheo, low[0], alpha=low[1]))
+    vh, eh, dh = _point(inp, select.one_case(rheo, high[0], alpha=high[1]))
+    vm, em, dm = _mono(inp)
     if not (np.isfinite(vl) and np.isfinite(vh) and np.isfinite(vm)):
         return NOT_RUN
     d = (vh - vl) / vm
-    return Estimate(d, math.hypot(math.hypot(eh, el) / vm, d * em / vm), note=_caution(inp))
+    terms = [eh / vm, el / vm, d * em / vm]
+    return Estimate(d, float(np.sqrt(np.sum(np.square(terms)))), note=_caution(inp),
+                    dof=welch_dof(terms, [dh, dl, dm]))
 
 
 def equal_to(inp: Inputs, a: str | None, b: str | None, quantity: str = "eta_r") -> Estimate:
-    d, s, n = log_ratio(inp.rheology, a, b, quantity)
+    d, s, n, dof = log_ratio(inp.rheology, a, b, quantity)
     sign = "; the two differ in sign at a phi (no ratio)" if s == INF else ""
-    return Estimate(d, s, note=f"; {n} phi compared{sign}")
+    return Estimate(d, s, note=f"; {n} phi compared{sign}", dof=dof)
 
 
-def _fit(inp: Inputs, case: str | None, name: str = "phi_m") -> tuple[float, float]:
+def _fit(inp: Inputs, case: str | None, name: str = "phi_m") -> tuple[float, float, float]:
+    """(value, error, dof) of a fitted parameter of ``case`` (dof inf for fits without
+    ``<name>_dof``)."""
     if case is None or case not in inp.fits["case"].values:
-        return math.nan, math.nan
+        return math.nan, math.nan, 0.0
     f = inp.fits.sel(case=case)
     err = float(f[name + "_err"]) if name + "_err" in f else math.nan
-    return float(f[name]), err
+    dof = float(f[name + "_dof"]) if name + "_dof" in f else INF
+    return float(f[name]), err, dof
 
 
 def phi_m_of(inp: Inputs, family: str, **coords) -> Estimate:
-    return Estimate(*_fit(inp, select.one_case(inp.rheology, family, **coords)))
+    v, e, d = _fit(inp, select.one_case(inp.rheology, family, **coords))
+    return Estimate(v, e, dof=d)
 
 
 def phi_m_rises(inp: Inputs, deltas, zeta: float) -> Estimate:
     fits = [_fit(inp, select.one_case(inp.rheology, "bidisperse", delta=d, zeta=zeta))
             for d in deltas]
     fits = [f for f in fits if np.isfinite(f[0])]
-    return Estimate(*weakest_step([f[0] for f in fits], [f[1] for f in fits]))
+    v, e, d = weakest_step(*zip(*fits)) if fits else (math.nan, math.nan, 0.0)
+    return Estimate(v, e, dof=d)
 
 
 def _ln_fit(phi, y, s) -> float:
@@ -298,7 +340,8 @@ def collapse_excess(inp: Inputs) -> Estimate:
     cases (finite phi_m in the fits) of r^2 - s^2 (n - 1) / n, r = ln eta_r - ln (1 -
     phi/phi_m)^-2 with phi_m refitted in ln eta_r for this test, s = eta_r_err / eta_r and n
     the case's points (one fitted parameter). Clipped at 0 (a variance); standard error the
-    larger of the Gaussian-noise value and the scatter of the terms. 0 for a perfect collapse
+    larger of the Gaussian-noise value and the scatter of the terms, with (points - 1) degrees
+    of freedom. Only points whose error may decide (dof >= 1) enter. 0 for a perfect collapse
     at any noise, D^2 for a spread D about the curve. The refit in ln eta_r (weights 1/s^2)
     keeps large errors from biasing r: the fits' phi_m, weighted in eta_r by errors that grow
     with the measured value, are pulled towards low points."""
@@ -310,7 +353,8 @@ def collapse_excess(inp: Inputs) -> Estimate:
         if not np.isfinite(fitted[i]):
             continue
         v, e = select.values(rheo, str(case), "eta_r")
-        ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0)
+        dof = np.array([select.point_dof(rheo, str(case), p) for p in phis])
+        ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0) & (dof >= 1)
         if ok.sum() < 2:
             continue
         y, sd = np.log(v[ok]), e[ok] / v[ok]
@@ -326,7 +370,7 @@ def collapse_excess(inp: Inputs) -> Estimate:
     model = math.sqrt(np.sum(2 * sd**4 + 4 * max(mean, 0.0) * sd**2)) / x.size
     seen = float(np.std(x, ddof=1) / math.sqrt(x.size)) if x.size > 1 else math.nan
     err = max(model, seen) if x.size > 1 else math.nan
-    return Estimate(max(mean, 0.0), err,
+    return Estimate(max(mean, 0.0), err, dof=float(x.size - 1),
                     note=f"; {x.size} points, RMS residual {math.sqrt(np.mean(r**2)):.3g}")
 
 

@@ -8,6 +8,9 @@ Method (Maron & Pierce 1956; Pednekar et al. 2018 Eq. 1):
    ``sigma`` = standard errors, ``absolute_sigma=True``, phi_m > max phi). The reported
    ``phi_m_err`` is the square root of the covariance from the stated errors (not rescaled
    by chi2_red; ``chi2_red`` = chi^2 / (n - 1) tells whether the form and the errors agree).
+   Its degrees of freedom ``phi_m_dof`` are the Welch-Satterthwaite combination of the
+   points' (``eta_r_dof``), each weighted by its share J_i / sigma_i of the fit (J the
+   derivative of the model by phi_m): 0 if a point that enters has none.
 
 For the normal stresses and the particle pressure the same singular form with a free
 amplitude, ``|X| = A (1 - phi/phi_m)^-2``, is fitted the same way (start from the line
@@ -25,6 +28,7 @@ import xarray as xr
 from scipy.optimize import OptimizeWarning, curve_fit
 
 from ..errors import UserError
+from ..stats import welch_dof
 
 #: observables fitted with a free amplitude (sign folded away: N2 < 0, Pi > 0)
 AMPLITUDE_FITS = ("N2", "Pi")
@@ -132,6 +136,16 @@ def collapse_residuals(rheo: xr.Dataset, phi_m: xr.DataArray) -> xr.DataArray:
                         attrs={"units": "1", "long_name": "ln eta_r - ln (1 - phi/phi_m)^-2"})
 
 
+def phi_m_dof(phi, err, dof, phi_m: float) -> float:
+    """Degrees of freedom of the Maron-Pierce phi_m fitted to points at ``phi`` with standard
+    errors ``err`` and degrees of freedom ``dof`` (module docstring, item 2)."""
+    phi, err, dof = (np.asarray(v, float) for v in (phi, err, dof))
+    if not np.isfinite(phi_m) or phi.size == 0:
+        return 0.0
+    jac = 2.0 * (1.0 - phi / phi_m) ** -3 * phi / phi_m**2
+    return welch_dof(jac / err, dof)
+
+
 def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology dataset"
                  ) -> xr.Dataset:
     """Per-case fits of the rheology dataset -> dataset on ``case`` (docs/design.md).
@@ -158,6 +172,10 @@ def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology 
                              min_points)
         put("phi_m", i, f.phi_m, n)
         put("phi_m_err", i, f.phi_m_err, n)
+        if "eta_r_dof" in sel:
+            ok = m & np.isfinite(sel["eta_r"].values) & (sel["eta_r"].values > 0)
+            put("phi_m_dof", i, phi_m_dof(phi[ok], sel["eta_r_err"].values[ok],
+                                          sel["eta_r_dof"].values[ok], f.phi_m), n)
         put("chi2_red", i, f.chi2_red, n)
         put("n_points", i, f.n_points, n)
         for name in AMPLITUDE_FITS:
@@ -170,6 +188,7 @@ def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology 
             put(f"chi2_red_{name}", i, g.chi2_red, n)
     long = {"phi_m": "Maron-Pierce jamming fraction from eta_r",
             "phi_m_err": "standard error of phi_m", "chi2_red": "reduced chi^2 of the eta_r fit",
+            "phi_m_dof": "degrees of freedom of phi_m_err (0: may not decide a verdict)",
             "n_points": "number of phi values fitted"}
     for name in AMPLITUDE_FITS:
         long[f"phi_m_{name}"] = f"jamming fraction from |{name}| = A (1 - phi/phi_m)^-2"

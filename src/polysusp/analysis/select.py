@@ -68,6 +68,22 @@ def point(ds: xr.Dataset, case: str | None, phi: float, quantity: str = "eta_r"
     return float(v), float(e)
 
 
+def point_dof(ds: xr.Dataset, case: str | None, phi: float, quantity: str = "eta_r") -> float:
+    """Degrees of freedom of the error of one point (``<quantity>_dof``; :mod:`polysusp.stats`):
+    0 where the error may not decide a verdict or the point is absent; inf for a dataset or
+    a part (``_hyd``, ``_con``) without them."""
+    base = quantity.removesuffix("_hyd").removesuffix("_con")
+    if f"{base}_dof" not in ds.variables:
+        return math.inf
+    if case is None or case not in ds["case"].values:
+        return 0.0
+    phis = np.asarray(ds["phi"].values, dtype=float)
+    j = np.flatnonzero(np.isclose(phis, phi, rtol=0, atol=_ATOL))
+    if j.size == 0 or not simulated(ds, case, float(phis[j[0]])):
+        return 0.0
+    return float(ds[f"{base}_dof"].sel(case=case, phi=float(phis[j[0]])).values)
+
+
 def cases(ds: xr.Dataset, family: str, repeats: bool = False, **coords) -> list[str]:
     """Cases of ``family`` whose coordinates equal ``coords`` (e.g. ``delta=2``, ``alpha=0.2``,
     ``n_particles=100``; within 1e-6), in dataset order. Finite-size repeats are left out
@@ -128,22 +144,25 @@ def zeta_curve(ds: xr.Dataset, delta: float, phi: float, quantity: str = "eta_r"
     One point per zeta: finite-size repeats are left out (they would put two points at one
     zeta). Only simulated points, sorted by zeta (stable); the monodisperse base case closes
     the curve at zeta = 0 and 1 (size invariance: all-small and all-large are the same
-    suspension) if simulated. Returns arrays ``zeta``, ``value``, ``err``, ``case``.
+    suspension) if simulated. Returns arrays ``zeta``, ``value``, ``err``, ``dof``, ``case``.
     """
-    zs, vs, es, cs = [], [], [], []
+    zs, vs, es, ds_, cs = [], [], [], [], []
     for case in cases(ds, "bidisperse", delta=delta):
         v, e = point(ds, case, phi, quantity)
         if np.isfinite(v):
             zs.append(_coord(ds, case, "zeta")), vs.append(v), es.append(e), cs.append(case)
+            ds_.append(point_dof(ds, case, phi, quantity))
     mono = one_case(ds, "mono") if with_mono else None
     v, e = point(ds, mono, phi, quantity)
     if np.isfinite(v):
         for z in (0.0, 1.0):
             zs.append(z), vs.append(v), es.append(e), cs.append(mono)
+            ds_.append(point_dof(ds, mono, phi, quantity))
     order = np.argsort(zs, kind="stable")
     return {
         "zeta": np.asarray(zs, dtype=float)[order],
         "value": np.asarray(vs, dtype=float)[order],
         "err": np.asarray(es, dtype=float)[order],
+        "dof": np.asarray(ds_, dtype=float)[order],
         "case": np.asarray(cs, dtype=str)[order],
     }

@@ -436,6 +436,7 @@ def claims():
             "null": ["no minimum inside (0, 1)", "0.64", "no reduction", "independent"],
             "our_value": [0.66, 0.60, 0.4, float("nan")],
             "error": [0.01, 0.004, 0.3, float("nan")],
+            "dof": [float("inf"), 12.0, 2.0, 0.0],
             "verdict": ["reproduced", "contradicted", "inconclusive", "not run"],
             "needed_error": [0.15, 0.008, 0.25, float("nan")],
             "criterion": ["synthetic"] * 4,

@@ -1,7 +1,10 @@
-"""Three-valued verdict of a claim from our 2-sigma interval (plus ``not run``).
+"""Three-valued verdict of a claim from our interval (plus ``not run``).
 
-A claim is tested on one number ``value`` with a one-standard-error ``error``. Our interval
-is ``[value - 2 error, value + 2 error]``. A :class:`Criterion` holds, in the value's units,
+A claim is tested on one number ``value`` with a one-standard-error ``error`` of ``dof``
+degrees of freedom. Our interval is ``value -+ t error`` with t the Student quantile of the
+two-sided level of the normal 2 sigma (:func:`polysusp.stats.t_factor`: 2 for infinitely many
+degrees of freedom, 4.53 for 2); an error with dof < 1 decides nothing (inconclusive). A
+claim may give its interval explicitly (the quantiles of redrawn vertices of the minimum). A :class:`Criterion` holds, in the value's units,
 
 * ``paper``: the paper's value as a closed range (lo, hi) (a point is (x, x); an ordering is
   (0, inf)), widened on both sides by ``tol`` (grid step, rounding of the stated number);
@@ -11,7 +14,7 @@ is ``[value - 2 error, value + 2 error]``. A :class:`Criterion` holds, in the va
 
 Verdicts: ``not run`` (no value), ``contradicted`` (the interval misses the widened paper
 range), ``reproduced`` (it meets the widened paper range and misses every null range),
-``inconclusive`` (anything else, also a value without an error).
+``inconclusive`` (anything else, also a value without an error or with dof < 1).
 
 ``needed_error`` is the error at which an interval centred on the paper's value would miss
 the null: half the gap between the (unwidened) paper range and the nearest null range. Where
@@ -23,6 +26,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+from ..stats import t_factor
 
 VERDICTS = ("reproduced", "contradicted", "inconclusive", "not run")
 INF = math.inf
@@ -57,13 +62,18 @@ class Criterion:
             if not n[0] <= n[1]:
                 raise ValueError(f"bad null range {n}")
 
-    def verdict(self, value: float, error: float) -> str:
-        """One of :data:`VERDICTS` for ``value`` +- ``error`` (one standard error)."""
+    def verdict(self, value: float, error: float, dof: float = INF,
+                interval: tuple[float, float] | None = None) -> str:
+        """One of :data:`VERDICTS` for ``value`` +- ``error`` (one standard error with ``dof``
+        degrees of freedom), or for the given ``interval`` (lo, hi)."""
         if not _finite(value):
             return "not run"
-        if not _finite(error) or error < 0:
+        if not _finite(error) or error < 0 or not dof >= 1.0:
             return "inconclusive"
-        lo, hi = value - 2.0 * error, value + 2.0 * error
+        if interval is not None:
+            lo, hi = interval
+        else:
+            lo, hi = value - t_factor(dof) * error, value + t_factor(dof) * error
         if not _meets(lo, hi, (self.paper[0] - self.tol, self.paper[1] + self.tol)):
             return "contradicted"
         if any(_meets(lo, hi, n) for n in self.null):
@@ -92,5 +102,5 @@ class Criterion:
 
         paper = rng(self.paper) + (f" +- {self.tol:g}" if self.tol else "")
         null = " or ".join(rng(n) for n in self.null) or "none"
-        return (f"reproduced if our 2-sigma interval meets {paper} and misses {null}; "
+        return (f"reproduced if our interval (2 sigma, Student t) meets {paper} and misses {null}; "
                 f"contradicted if it misses {paper}")

@@ -2,7 +2,10 @@
 text comes from here.
 
 Inputs: a run summary (from the campaign: tier, N, strain, transient, seeds, phi values, case
-counts), ``rheology.nc`` (with the model parameters the runs record), ``maron_pierce.nc`` and ``claims.csv``.
+counts), ``rheology.nc`` (with the model parameters the runs record), ``maron_pierce.nc``,
+``claims.csv`` and the prediction table ``phi_m_predicted.csv`` (one row per polydisperse case,
+written by :mod:`polysusp.predict.validate`; read here as data, with the statement its rows
+have in the claims table passed in by the workflow: figures import nothing of predict).
 Outputs (strings of Typst, one function per snippet; :func:`write_snippets` writes the first
 three):
 
@@ -34,7 +37,7 @@ import xarray as xr
 
 from ..case import Case
 from ..errors import UserError
-from ..files import read_netcdf, write_text
+from ..files import InputFileError, read_netcdf, regenerate_hint, write_text
 from ..markup import typ_let, typ_math_from_tex, typ_str, typ_table
 from . import select
 
@@ -263,13 +266,30 @@ def _float(text) -> float:
         return math.nan
 
 
-def prediction_summary(claims: pd.DataFrame) -> str:
-    """One sentence on the claims-table rows that test the phi_m predicted from each
-    polydisperse case's size distribution (polysusp.predict.validate.predicted_claims): how
-    many cases, how many compared, their verdicts and the largest difference."""
-    from ..predict.validate import prediction_case
+def prediction_rows(claims: pd.DataFrame, predictions: pd.DataFrame,
+                    statement: str) -> pd.DataFrame:
+    """The claims-table rows that test the phi_m predicted from a case's size distribution,
+    one per row of ``predictions`` (the prediction table, a column ``case``) and in its order,
+    with that ``case`` added. ``statement`` is the claim of one case with ``{case}`` in it (the
+    workflow passes ``polysusp.predict.validate.PREDICTION_CLAIM``). A case without its row
+    means that the claims table is older than the prediction table: a UserError."""
+    cases = [str(c) for c in predictions["case"]]
+    by_claim = {str(c): i for i, c in enumerate(claims["claim"])}
+    missing = [c for c in cases if statement.format(case=c) not in by_claim]
+    if missing:
+        more = f" (nor {len(missing) - 1} more of the prediction table)" if len(missing) > 1 else ""
+        raise UserError(f"claims table has no row '{statement.format(case=missing[0])}'{more}; "
+                        "rebuild it (snakemake -j2 claims_table)")
+    rows = claims.iloc[[by_claim[statement.format(case=c)] for c in cases]].copy()
+    rows.insert(0, "case", cases)
+    return rows.reset_index(drop=True)
 
-    rows = claims[[prediction_case(c) is not None for c in claims["claim"]]]
+
+def prediction_summary(claims: pd.DataFrame, predictions: pd.DataFrame, statement: str) -> str:
+    """One sentence on the claims-table rows that test the phi_m predicted from each
+    polydisperse case's size distribution (:func:`prediction_rows`): how many cases, how
+    many compared, their verdicts and the largest difference."""
+    rows = prediction_rows(claims, predictions, statement)
     if rows.empty:
         return ("This tier has no polydisperse case, so the prediction of phi_m from a size "
                 "distribution is not tested here.")
@@ -282,8 +302,8 @@ def prediction_summary(claims: pd.DataFrame) -> str:
         return text + " (each needs fits at enough volume fractions), so none is tested."
     decided = [k for k in VERDICTS if k != "not run" and counts[k]]
     text += ": " + _list([f"{counts[k]} {VERDICTS[k][0]}" for k in decided], "{}")
-    diff = [(abs(_float(v)), _float(v), _float(e), prediction_case(c))
-            for c, v, e in zip(rows["claim"], rows["our_value"], rows["error"])
+    diff = [(abs(_float(v)), _float(v), _float(e), c)
+            for c, v, e in zip(rows["case"], rows["our_value"], rows["error"])
             if math.isfinite(_float(v))]
     _, d, e, case = max(diff)
     sign = "\u2212" if d < 0 else "+"
@@ -291,18 +311,34 @@ def prediction_summary(claims: pd.DataFrame) -> str:
             f"\u00b1 {e:.3f} ({case}).")
 
 
-def scorecard_typ(claims: pd.DataFrame) -> str:
+def read_predictions(path) -> pd.DataFrame:
+    """The prediction table (``results/fits/phi_m_predicted.csv``, one row per polydisperse
+    case, column ``case``); an unreadable file or one without that column is an
+    InputFileError naming the file."""
+    try:
+        df = pd.read_csv(path, keep_default_na=False, dtype=str)
+    except (OSError, ValueError) as exc:
+        raise InputFileError(f"prediction table {path} cannot be read ({exc}); "
+                             f"{regenerate_hint(path)}") from None
+    if "case" not in df.columns:
+        raise InputFileError(f"prediction table {path} has no column case; "
+                             f"{regenerate_hint(path)}")
+    return df
+
+
+def scorecard_typ(claims: pd.DataFrame, predictions: pd.DataFrame, statement: str) -> str:
     """Typst bindings: ``claims-total``, one count per verdict (``claims-<verdict>``: for the
     verdicts of :data:`VERDICTS` ``claims-reproduced``, ``claims-contradicted``, ``claims-inconclusive``, ``claims-not-run``),
     ``verdict-summary`` ("3 agree with our data, 2 differ and 9 cannot be tested ..."),
-    ``prediction-summary`` (:func:`prediction_summary`) and ``scorecard-table`` (claim,
-    verdict word)."""
+    ``prediction-summary`` (:func:`prediction_summary` of ``predictions`` and ``statement``)
+    and ``scorecard-table`` (claim, verdict word)."""
     counts = verdict_counts(claims)
     summary = _list([f"{counts[k]} {VERDICTS[k][2]}" for k in VERDICTS], "{}")
     lines = [GENERATED, typ_let("claims-total", typ_str(len(claims)))]
     lines += [typ_let(f"claims-{_slug(k)}", typ_str(n)) for k, n in counts.items()]
     lines.append(typ_let("verdict-summary", typ_str(summary)))
-    lines.append(typ_let("prediction-summary", typ_str(prediction_summary(claims))))
+    lines.append(typ_let("prediction-summary",
+                         typ_str(prediction_summary(claims, predictions, statement))))
     rows = []
     for claim, v in zip(claims["claim"], claims[VERDICT_COLUMN]):
         word, style, _ = VERDICTS[_verdict(v)]
@@ -326,14 +362,8 @@ def claims_table_typ(claims: pd.DataFrame) -> str:
 
 
 def error_method_text(attrs) -> str:
-    """The dataset's ``error_method`` with its ``block_strain`` and ``min_blocks`` attributes
-    put in place of their names (the text names them, the attributes hold the values)."""
-    text = str(attrs.get("error_method", "not recorded"))
-    if "block_strain" in attrs:
-        text = text.replace("~block_strain strain", f"about {float(attrs['block_strain']):g} strain")
-    if "min_blocks" in attrs:
-        text = text.replace("min_blocks blocks", f"{int(attrs['min_blocks'])} blocks")
-    return text
+    """The dataset's ``error_method`` (how its errors were estimated), as recorded."""
+    return str(attrs.get("error_method", "not recorded"))
 
 
 def layered_sentence(rheology: xr.Dataset) -> str:
@@ -388,14 +418,18 @@ def highlights_typ(rheology: xr.Dataset, fits: xr.Dataset) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_snippets(summary: dict, rheology: str, fits: str, claims: str, outdir: str) -> dict:
-    """Write parameters.typ, highlights.typ and scorecard.typ into ``outdir``."""
+def write_snippets(summary: dict, rheology: str, fits: str, claims: str, outdir: str, *,
+                   predictions: str, prediction_claim: str) -> dict:
+    """Write parameters.typ, highlights.typ and scorecard.typ into ``outdir``; ``predictions``
+    is the prediction table (:func:`read_predictions`), ``prediction_claim`` the statement of
+    its rows in the claims table (:func:`prediction_rows`)."""
     out = Path(outdir)
     r, f = read_netcdf(rheology, "dataset"), read_netcdf(fits, "fit file")
     texts = {
         "parameters.typ": parameters_typ({**summary, "model": model_parameters(r)}),
         "highlights.typ": highlights_typ(r, f),
-        "scorecard.typ": scorecard_typ(read_claims(claims)),
+        "scorecard.typ": scorecard_typ(read_claims(claims), read_predictions(predictions),
+                                       prediction_claim),
     }
     for name, text in texts.items():
         write_text(out / name, text)

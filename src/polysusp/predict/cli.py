@@ -1,14 +1,13 @@
-"""``polysusp predict --psd FILE [--phi ...] [--json] [--plot FILE.pdf]``."""
+"""``polysusp predict --psd FILE [--phi ...] [--json] [--plot FILE.pdf]``: a thin wrapper over
+:func:`polysusp.predict.prediction.predict` (also :func:`polysusp.predict` of the Python
+interface); a missing map file is a note there, not an error."""
 
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from ..errors import UserError
+from .prediction import DEFAULT_MAP
 from .reader import BASES, BINS, FORMS, SIZE_KINDS
-
-DEFAULT_MAP = "results/fits/phi_m_map.nc"
 
 DESCRIPTION = """\
 phi_m and the viscosity curve of a suspension from its measured particle size distribution.
@@ -45,40 +44,13 @@ cases. Without a map file: `snakemake -j2 phi_m_map` builds one."""
 
 def _run(args) -> int:
     from . import report
-    from .estimates import estimate, flow_curve
-    from .reader import read_psd
+    from .prediction import predict
 
     opts = {k: getattr(args, k) for k in ("size_col", "value_col", "basis", "form", "unit",
                                          "size_kind") if getattr(args, k) is not None}
-    if args.plot and not str(args.plot).endswith((".pdf", ".png")):
-        raise UserError(f"plot file {args.plot} must end in .pdf or .png")
-    psd = read_psd(args.psd, bins=args.bins, **opts)
-    notes = []
-    phi_map, attrs = None, {}
-    if not args.no_map:
-        if Path(args.map).exists():
-            from ..analysis.phi_m_map import PhiMMap, read_map
-
-            ds = read_map(args.map)
-            phi_map = PhiMMap.from_dataset(ds)
-            attrs = {**ds.attrs, "file": str(args.map)}
-        else:
-            notes.append(f"no phi_m map at {args.map}: build it with `snakemake -j2 phi_m_map` "
-                         "(or give --map FILE); showing the Desmond-Weeks estimates only")
-    result = estimate(psd, phi_map, attrs)
-    if not result["desmond_weeks_in_range"]:
-        notes.append(f"alpha = {result['alpha']:.3f} is beyond the polydispersities (<= 0.4) "
-                     "of the Desmond-Weeks fit")
-    if not result["binning_bound_holds"]:
-        notes.append("the size classes are wider than 1.3 standard deviations of ln a: the "
-                     "binning errors are not bounds there; export finer classes")
-    if args.phi:
-        result["flow"] = flow_curve(result, args.phi)
-    result["notes"] = notes
-    if args.plot:
-        report.plot(psd, result, args.plot)
-        result["plot"] = str(args.plot)
-    print(report.to_json(result) if args.json else report.table(result))
+    result = predict(args.psd, phi=args.phi, phi_m_map=None if args.no_map else args.map,
+                     if_missing="note", plot=args.plot, bins=args.bins, **opts)
+    print(report.to_json(result.to_dict()) if args.json else report.table(result.result()))
     return 0
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .. import __version__
+from ..version import __version__
 from ..case import Case
 from ..errors import UserError
 from .bidisperse import bidisperse_radii, equivalent_bidisperse

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .. import __version__
+from ..version import __version__
 from ..case import Case
 from ..errors import UserError
 from .distributions import Distribution, distribution

@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import UserError
+from ..psd.moments import solid_volume
 
 
 def le_offset(strain: float, Lx: float, Ly: float) -> float:
@@ -93,7 +94,8 @@ def _wrap1(v, L):
 
 
 def box_length(radii, phi: float) -> float:
-    """Side L [length] of the cubic box with volume ``sum(4/3 pi a^3) / phi`` (docs/model.md §2.1)."""
+    """Side L [length] of the cubic box with volume ``sum(4/3 pi a^3) / phi`` (docs/model.md §2.1;
+    the solid volume is :func:`polysusp.psd.moments.solid_volume`, as everywhere else)."""
     a = np.asarray(radii, dtype=np.float64)
     if a.ndim != 1 or a.size == 0:
         raise UserError("box_length needs a non-empty one-dimensional array of radii.")
@@ -101,7 +103,7 @@ def box_length(radii, phi: float) -> float:
         raise UserError("all particle radii must be positive and finite.")
     if not (0.0 < phi < 1.0):
         raise UserError(f"volume fraction phi={phi} must lie strictly between 0 and 1.")
-    volume = (4.0 * math.pi / 3.0) * float(np.sum(a**3)) / phi
+    volume = solid_volume(a) / phi
     return volume ** (1.0 / 3.0)
 
 

@@ -11,7 +11,6 @@ Writes the run file ``-o FILE.nc`` (see :mod:`polysusp.sim.run`). Exit 2 on bad 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -19,22 +18,16 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UserError
+from . import spec as spec_rules
 from .params import LUBRICATION_MODELS, ROT_STRESSLETS, SOLVERS, SPRINGS, ModelParams
 from .run import RunSpec
+from .spec import field_default
 
-
-def field_default(cls, name: str):
-    """Default of dataclass field ``name`` of ``cls`` (the one place each default is set)."""
-    for f in dataclasses.fields(cls):
-        if f.name == name:
-            if f.default is dataclasses.MISSING:
-                raise KeyError(f"{cls.__name__}.{name} has no default")
-            return f.default
-    raise KeyError(f"{cls.__name__} has no field {name!r}")
-
-
-#: strain discarded by default (RunSpec.transient: Pednekar et al. 2018 discard 2 strain units)
-DEFAULT_TRANSIENT = field_default(RunSpec, "transient")
+#: the ModelParams fields set by options of the same name (``--disp-max`` -> disp_max)
+MODEL_OPTIONS = ("mu", "kn", "kt", "tc", "disp_max", "sd_coeff", "lubrication", "rot_stresslet",
+                 "solver", "springs", "solver_tol")
+#: strain discarded by default (Pednekar et al. 2018 discard 2 strain units)
+DEFAULT_TRANSIENT = spec_rules.DEFAULT_TRANSIENT
 
 
 def register(subparsers) -> None:
@@ -68,16 +61,12 @@ def register(subparsers) -> None:
                           f"kn tuning; must be < --strain (default {DEFAULT_TRANSIENT:g}, or half "
                           f"the run if --strain <= {DEFAULT_TRANSIENT:g})")
     run.add_argument("--target-error", type=float, metavar="REL",
-                     help="stop once the batch-means relative standard error of the mean eta_r "
-                          "is <= REL (e.g. 0.05), checked at block boundaries after --strain, "
-                          "which becomes the least run length; needs --max-strain")
+                     help="stop once the relative standard error of the mean eta_r "
+                          "(polysusp.stats) is <= REL (e.g. 0.05) with a decidable error, "
+                          "checked every 0.5 strain after --strain, which becomes the least "
+                          "run length; needs --max-strain")
     run.add_argument("--max-strain", type=float, metavar="S",
                      help="with --target-error: the longest the run may go [strain]")
-    run.add_argument("--block-strain", type=float, default=field_default(RunSpec, "block_strain"),
-                     help="block length [strain] of the batch-means error estimate "
-                          "(%(default)s)")
-    run.add_argument("--min-blocks", type=int, default=field_default(RunSpec, "min_blocks"),
-                     help="fewest blocks of that estimate (%(default)s)")
     run.add_argument("--sample-interval", type=float,
                      default=field_default(RunSpec, "sample_interval"),
                      help="strain between samples (%(default)s)")
@@ -201,41 +190,20 @@ def _init_config(args):
 
 
 def build_spec(args):
-    """RunSpec from parsed options (raises UserError on bad options)."""
-    from .stiffness import initial_stiffness
-
+    """RunSpec from parsed options (raises UserError on bad options); the rules (kn, transient)
+    are :func:`polysusp.sim.spec.run_spec`'s, shared with :func:`polysusp.simulate`."""
     x = box = None
     strain0 = 0.0
     if args.init_config:
         a, phi, x, box, strain0, meta = _init_config(args)
     else:
         a, phi, meta = _radius_set(args)
-    if not (0.0 < phi < 0.74):
-        raise UserError(f"--phi must lie in (0, 0.74) (got {phi:g}).")
-    transient = args.transient
-    if transient is None:
-        transient = DEFAULT_TRANSIENT if args.strain > DEFAULT_TRANSIENT else 0.5 * args.strain
-        if 0 < args.strain <= DEFAULT_TRANSIENT:
-            print(f"simulate: short run: transient set to {transient:g} (half of --strain)",
-                  file=sys.stderr)
-    tune = args.kn is None and not args.no_kn_tune and args.strain > 0
-    if args.kn is None:
-        kn = initial_stiffness(phi)
-        meta["kn_rule"] = "sim.stiffness.initial_stiffness(phi)" + (
-            " + StiffnessTuner during the transient" if tune else "")
-    else:
-        kn = args.kn
-        meta["kn_rule"] = "given"
-    params = ModelParams(mu=args.mu, kn=kn, kt=args.kt, tc=args.tc, disp_max=args.disp_max,
-                         sd_coeff=args.sd_coeff, lubrication=args.lubrication,
-                         rot_stresslet=args.rot_stresslet, solver=args.solver,
-                         springs=args.springs, solver_tol=args.solver_tol)
-    return RunSpec(a=a, phi=phi, strain=args.strain, params=params, seed=args.seed,
-                   transient=transient, sample_interval=args.sample_interval, x=x, box=box,
-                   snapshots=args.snapshots, checkpoint_every=args.checkpoint_every,
-                   write_config=args.write_config, metadata=meta, tune_kn=tune,
-                   strain0=strain0, target_error=args.target_error, max_strain=args.max_strain,
-                   block_strain=args.block_strain, min_blocks=args.min_blocks)
+    return spec_rules.run_spec(
+        a, phi, args.strain, model={k: getattr(args, k) for k in MODEL_OPTIONS},
+        tune_kn=not args.no_kn_tune, transient=args.transient, metadata=meta, seed=args.seed,
+        sample_interval=args.sample_interval, x=x, box=box, snapshots=args.snapshots,
+        checkpoint_every=args.checkpoint_every, write_config=args.write_config,
+        strain0=strain0, target_error=args.target_error, max_strain=args.max_strain)
 
 
 def main(args: argparse.Namespace) -> int:

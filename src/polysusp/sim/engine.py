@@ -23,6 +23,7 @@ from ..errors import SimulationError, UserError
 from . import solver as _solver
 from .box import le_offset, wrap_positions
 from .contact import increment_stretch, update_contacts
+from .engine_api import EngineSample
 from .geometry import CONTACT, pair_geometry
 from .neighbours import candidate_pairs, check_box, max_lub_range, needs_rebuild
 from .params import ModelParams
@@ -38,27 +39,12 @@ IMPLICIT_FRACTION = {"explicit": 0.0, "implicit": 1.0, "midpoint": 0.5}
 
 
 @dataclass
-class Sample:
-    """Instantaneous rheology of a configuration; stresses in eta0 gammadot."""
+class Sample(EngineSample):
+    """Instantaneous rheology of a configuration; stresses in eta0 gammadot: the fields of
+    :class:`~polysusp.sim.engine_api.EngineSample`, then the sample's strain and the CG
+    iterations of its solve."""
 
     strain: float
-    eta_r: float
-    N1: float
-    N2: float
-    Pi: float
-    eta_r_hyd: float
-    N1_hyd: float
-    N2_hyd: float
-    Pi_hyd: float
-    eta_r_con: float
-    N1_con: float
-    N2_con: float
-    Pi_con: float
-    max_overlap: float
-    mean_overlap: float
-    contact_number: float
-    S_hyd: np.ndarray
-    S_con: np.ndarray
     solver_iterations: int
 
 

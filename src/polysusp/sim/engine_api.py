@@ -3,6 +3,8 @@
 :class:`polysusp.sim.engine.Engine` implements :class:`SimEngine`, and so does the
 deterministic stand-in of the driver tests (tests/sim/test_run.py); a test checks that both
 have every member with the signature given here. The driver uses nothing else of an engine.
+A sample is an :class:`EngineSample` (a dataclass, the one list of its fields) or an object
+with the same attributes.
 
 Units as in :mod:`.engine`: lengths in a_ref, time = strain, stresses in eta0 gammadot,
 per-particle stresslets in simulation units (6 pi eta0 gammadot a_ref^3).
@@ -11,6 +13,7 @@ per-particle stresslets in simulation units (6 pi eta0 gammadot a_ref^3).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, fields
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -28,9 +31,14 @@ class EngineParams(Protocol):
     def as_attrs(self) -> dict: ...
 
 
-class EngineSample(Protocol):
+@dataclass
+class EngineSample:
     """One stress sample: the time-series fields of :data:`.output.SERIES` that an engine
-    measures (stresses in eta0 gammadot) and the per-particle stresslets (N, 3, 3)."""
+    measures (stresses in eta0 gammadot) and the per-particle stresslets (N, 3, 3).
+
+    The one list of these fields: :class:`polysusp.sim.engine.Sample` extends this class
+    (adding what only the engine reports); :data:`SAMPLE_SERIES` names its scalars, the series
+    the driver fills from a sample (tests/sim/test_engine.py keeps the two in step)."""
 
     eta_r: float
     N1: float
@@ -49,6 +57,10 @@ class EngineSample(Protocol):
     contact_number: float
     S_hyd: np.ndarray
     S_con: np.ndarray
+
+
+#: the scalar fields of :class:`EngineSample`: the time series a sample fills in
+SAMPLE_SERIES = tuple(f.name for f in fields(EngineSample) if f.name not in ("S_hyd", "S_con"))
 
 
 @runtime_checkable

@@ -35,15 +35,12 @@ import os
 import numpy as np
 
 from ..errors import UserError
+from ..psd.moments import solid_volume
 from .box import pair_separations, wrap_positions
 from .neighbours import cell_list_pairs
 
 HEADER = "# np1 np2 vf lx ly lz vf1 vf2 disp"
 PHI_RTOL = 1e-3
-
-
-def _sphere_volume(a) -> float:
-    return (4.0 * math.pi / 3.0) * float(np.sum(np.asarray(a, dtype=np.float64) ** 3))
 
 
 def max_pair_overlap(x, a, box, s_le=0.0):
@@ -140,7 +137,7 @@ def read_lfdem_config(path, max_overlap: float = 0.05) -> dict:
     # LF_DEM (x, y=vorticity, z=gradient) -> team (x, y=gradient, z=vorticity)
     x = np.ascontiguousarray(data[:, [0, 2, 1]])
     box = (float(lx), float(lz), float(ly))
-    phi_box = _sphere_volume(a) / (box[0] * box[1] * box[2])
+    phi_box = solid_volume(a) / (box[0] * box[1] * box[2])
     if abs(phi_box - vf) > PHI_RTOL * vf:
         raise UserError(
             f"{path}: the radii fill phi={phi_box:.6g} of the box {lx:g} x {ly:g} x {lz:g}, "
@@ -175,7 +172,7 @@ def write_lfdem_config(path, x, a, box, phi, disp: float = 0.0) -> None:
     if not np.all(a > 0):
         raise UserError("write_lfdem_config: all radii must be positive.")
     Lx, Ly, Lz = (float(v) for v in box)
-    phi_box = _sphere_volume(a) / (Lx * Ly * Lz)
+    phi_box = solid_volume(a) / (Lx * Ly * Lz)
     if abs(phi_box - phi) > PHI_RTOL * phi:
         raise UserError(
             f"write_lfdem_config: the radii fill phi={phi_box:.6g} of the box, not phi={phi:g}."
@@ -184,8 +181,8 @@ def write_lfdem_config(path, x, a, box, phi, disp: float = 0.0) -> None:
     if radii.size <= 2:
         small = a == radii[0]
         np1, np2 = int(small.sum()), int((~small).sum())
-        vf1 = _sphere_volume(a[small]) / (Lx * Ly * Lz)
-        vf2 = _sphere_volume(a[~small]) / (Lx * Ly * Lz)
+        vf1 = solid_volume(a[small]) / (Lx * Ly * Lz)
+        vf2 = solid_volume(a[~small]) / (Lx * Ly * Lz)
     else:
         np1, np2, vf1, vf2 = a.size, 0, phi_box, 0.0
     g = "{:.17g}".format

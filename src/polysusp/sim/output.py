@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .. import __version__
+from ..version import __version__
 from ..files import atomic_write
 
 #: time-series variables: name -> (units, long_name)

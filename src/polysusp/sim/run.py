@@ -12,15 +12,16 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
 * With ``tune_kn`` the contact stiffness is raised during the transient only
   (:mod:`.stiffness`), so the averaged part of the run has one fixed kn (series ``kn``).
 * With ``target_error`` the run is precision-targeted: ``strain`` is then its least length and
-  ``max_strain`` its cap. At every block boundary after ``strain`` (every ``block_strain`` of
-  averaged samples) the batch-means relative standard error of eta_r after the transient
-  (:func:`polysusp.analysis.timeavg.block_average` with ``block_strain``, ``min_blocks``, the
-  same estimate the aggregation makes) is computed; the run ends at the first boundary where it
-  is <= ``target_error``, else at ``max_strain``. The run file records ``stop_reason``
-  (``strain``, ``target_error`` or ``max_strain``), ``eta_r_rel_error`` (that estimate at the
-  end, for every run) and the run's actual ``run_strain``. Snapshots not yet reached are
+  ``max_strain`` its cap. Every :data:`CHECK_STRAIN` of averaged samples from ``strain`` on,
+  the relative standard error of the mean eta_r after the transient
+  (:func:`polysusp.stats.time_average`, the same estimate the aggregation makes per run) is
+  computed; the run ends at the first check where it is <= ``target_error`` and decidable
+  (at least one degree of freedom), else at ``max_strain``. The run file records ``stop_reason``
+  (``strain``, ``target_error`` or ``max_strain``), ``eta_r_rel_error`` and
+  ``eta_r_error_dof`` (that estimate at the end, for every run) and the run's actual
+  ``run_strain``. Snapshots not yet reached are
   dropped and the final configuration is stored as the last one. The stopping rule looks at
-  the data only at block boundaries, but stopping at the first low estimate still favours
+  the data only at the checks, but stopping at the first low estimate still favours
   runs whose error estimate fluctuated low (docs/simulator.md, "Precision-targeted runs").
 * Samples at nominal strain >= ``transient`` enter the time-averaged per-particle stresslets and
   the pair histograms (:mod:`.pairhist`); with ``strain = 0`` the single sample is used.
@@ -56,7 +57,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.timeavg import BLOCK_STRAIN, MIN_BLOCKS, block_average
+from ..stats import ERROR_METHOD, time_average
 from ..errors import SimulationError, UserError
 from ..psd.moments import solid_volume
 from .checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
@@ -70,6 +71,10 @@ from .threads import thread_count
 
 SIX_PI = 6.0 * math.pi
 SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn", "layer_order")]
+
+
+#: strain of averaged samples between two checks of a precision target [strain]
+CHECK_STRAIN = 0.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,9 +96,7 @@ class RunSpec:
     strain0: accumulated strain of the given configuration (its Lees-Edwards offset is
     ``strain0 * Ly mod Lx``); the run's strains (samples, transient) count from it.
     target_error: relative standard error of the mean eta_r at which a run may stop (None: a
-    fixed-length run of ``strain``); max_strain: its cap (required with target_error);
-    block_strain [strain] and min_blocks: the batch-means settings of that error estimate
-    (:mod:`polysusp.analysis.timeavg`), also used for ``eta_r_rel_error`` of every run.
+    fixed-length run of ``strain``); max_strain: its cap (required with target_error).
     """
 
     a: np.ndarray
@@ -116,8 +119,6 @@ class RunSpec:
     strain0: float = 0.0
     target_error: float | None = None
     max_strain: float | None = None
-    block_strain: float = BLOCK_STRAIN
-    min_blocks: int = MIN_BLOCKS
 
     def __post_init__(self):
         a = np.ascontiguousarray(self.a, dtype=np.float64)
@@ -166,10 +167,6 @@ class RunSpec:
 
     def _check_stopping(self):
         """UserError for an inconsistent precision target (before any step is taken)."""
-        if not (math.isfinite(self.block_strain) and self.block_strain > 0):
-            raise UserError(f"--block-strain must be > 0 (got {self.block_strain}).")
-        if int(self.min_blocks) != self.min_blocks or self.min_blocks < 2:
-            raise UserError(f"--min-blocks must be an integer >= 2 (got {self.min_blocks}).")
         if self.target_error is None:
             if self.max_strain is not None:
                 raise UserError("--max-strain caps a precision-targeted run; give --target-error "
@@ -185,12 +182,10 @@ class RunSpec:
         if not (math.isfinite(self.max_strain) and self.max_strain >= self.strain):
             raise UserError(f"--max-strain {self.max_strain:g} must be at least --strain "
                             f"{self.strain:g} (the least run length).")
-        self._check_multiple("--block-strain", self.block_strain)
-        least = self.transient + self.min_blocks * self.block_strain
+        least = self.transient + CHECK_STRAIN
         if self.strain < least - 1e-9 * self.sample_interval:
             raise UserError(f"--strain {self.strain:g} is too short to judge a precision target: "
-                            f"use at least the transient plus {self.min_blocks} blocks of "
-                            f"{self.block_strain:g} ({least:g}).")
+                            f"use at least the transient plus {CHECK_STRAIN:g} ({least:g}).")
 
     @property
     def n_particles(self) -> int:
@@ -208,8 +203,9 @@ class RunSpec:
         return round(self.strain_cap / self.sample_interval)
 
     @property
-    def samples_per_block(self) -> int:
-        return round(self.block_strain / self.sample_interval)
+    def samples_per_check(self) -> int:
+        """Averaged samples between two checks of the precision target (at least 1)."""
+        return max(1, round(CHECK_STRAIN / self.sample_interval))
 
     def is_averaged(self, k: int) -> bool:
         """Whether sample ``k`` lies after the transient (enters the averages)."""
@@ -253,8 +249,6 @@ class RunSpec:
             "target_error": math.nan if self.target_error is None else float(self.target_error),
             "max_strain": math.nan if self.max_strain is None else float(self.max_strain),
             "min_strain": float(self.strain) if self.target_error is not None else math.nan,
-            "error_block_strain": float(self.block_strain),
-            "error_min_blocks": int(self.min_blocks),
         }
         d.update(self.param_attrs())
         d.update({k: v for k, v in self.metadata.items()})
@@ -275,7 +269,7 @@ class RunSpec:
                        float(self.overlap_target), float(self.strain0))).encode())
         if self.target_error is not None:  # fixed-length runs keep their fingerprints
             h.update(repr((float(self.target_error), float(self.max_strain),
-                           float(self.block_strain), int(self.min_blocks))).encode())
+                           float(CHECK_STRAIN), ERROR_METHOD)).encode())
         return h.hexdigest()
 
 
@@ -384,15 +378,21 @@ def _n_averaged(spec: RunSpec, n_samples: int) -> int:
     return max(0, n_samples - spec.first_averaged)
 
 
-def eta_rel_error(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> float:
-    """Batch-means relative standard error of the mean eta_r after the transient, from the
-    samples ``eta_r`` taken so far at run strains ``strain`` (NaN with fewer than 4 averaged
-    samples: not estimable)."""
+def eta_rel_error(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> tuple[float, float]:
+    """Relative standard error of the mean eta_r after the transient and its degrees of
+    freedom (:func:`polysusp.stats.time_average`), from the samples ``eta_r`` taken so far at
+    run strains ``strain``; (NaN, 0) with fewer than 4 averaged samples: not estimable."""
     if _n_averaged(spec, len(strain)) < 4:
-        return math.nan
-    stats = block_average(eta_r, strain, spec.effective_transient, spec.block_strain,
-                          spec.min_blocks)
-    return stats.err / abs(stats.mean) if stats.mean != 0 else math.nan
+        return math.nan, 0.0
+    est = time_average(eta_r, strain, spec.effective_transient)
+    if est.mean == 0:
+        return math.nan, 0.0
+    return est.err / abs(est.mean), est.dof
+
+
+def _meets_target(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> bool:
+    rel, dof = eta_rel_error(spec, eta_r, strain)
+    return dof >= 1.0 and rel <= spec.target_error
 
 
 def stop_reason(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> str | None:
@@ -401,8 +401,8 @@ def stop_reason(spec: RunSpec, eta_r: np.ndarray, strain: np.ndarray) -> str | N
     k = len(strain) - 1
     if (spec.target_error is not None
             and spec.nominal_strain(k) >= spec.strain - 1e-9 * spec.sample_interval
-            and (_n_averaged(spec, len(strain)) - 1) % spec.samples_per_block == 0  # blocks
-            and eta_rel_error(spec, eta_r, strain) <= spec.target_error):
+            and (_n_averaged(spec, len(strain)) - 1) % spec.samples_per_check == 0
+            and _meets_target(spec, eta_r, strain)):
         return "target_error"
     if k >= spec.n_intervals:
         return "strain" if spec.target_error is None else "max_strain"
@@ -563,8 +563,8 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
     err = eta_rel_error(spec, *acc.taken("eta_r"))
     if spec.target_error is not None:
         print(f"simulate: stopped at strain {spec.nominal_strain(acc.k_next - 1):g} "
-              f"({acc.stop_reason}): eta_r relative error {err:.3g}, target "
-              f"{spec.target_error:g}", file=stream, flush=True)
+              f"({acc.stop_reason}): eta_r relative error {err[0]:.3g} ({err[1]:g} degrees of "
+              f"freedom), target {spec.target_error:g}", file=stream, flush=True)
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
     ds = _dataset(spec, engine, acc, err)
@@ -590,7 +590,8 @@ def _truncated(spec: RunSpec, acc: _Accumulators, engine: SimEngine):
     return acc.strain[:k], series, snap_x, snap_strain
 
 
-def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators, eta_r_rel_error: float):
+def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators,
+             eta_r_error: tuple[float, float]):
     n_avg = max(acc.n_avg, 1)
     s_hyd = tensor_components(acc.s_hyd * (SIX_PI / n_avg))
     s_con = tensor_components(acc.s_con * (SIX_PI / n_avg))
@@ -605,7 +606,8 @@ def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators, eta_r_rel_err
                   "kn_final": float(engine.params.kn), "kt_final": float(engine.params.kt),
                   "run_strain": spec.nominal_strain(acc.k_next - 1),
                   "stop_reason": acc.stop_reason or "strain",
-                  "eta_r_rel_error": eta_r_rel_error})
+                  "eta_r_rel_error": eta_r_error[0], "eta_r_error_dof": eta_r_error[1],
+                  "error_method": ERROR_METHOD})
     strain, series, snap_x, snap_strain = _truncated(spec, acc, engine)
     return build_run_dataset(
         strain=strain, series=series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
