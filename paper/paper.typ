@@ -222,7 +222,8 @@ $zeta = 1$, with the fits' errors and a leave-one-out interpolation error. Each 
 suspension's sampled radii give $alpha$, $S$ and its equivalent $(delta, zeta)$, hence a
 predicted $phi_m$ with the map's error, which @fig:phi_m_predicted compares with the fit to
 the suspension's own simulations. A prediction counts as reproduced when the difference is
-zero within two standard errors and that interval stays inside $plus.minus 0.01$ (at
+zero within its interval (two standard errors, widened to the Student quantile of the fit's
+degrees of freedom) and that interval stays inside $plus.minus 0.01$ (at
 $phi \/ phi_m = 0.95$ an error of 0.01 in $phi_m$ moves $eta_r$ by about 40 %); the
 verdicts are rows of @tab:claims. #score.prediction-summary
 The same map is the command `polysusp predict`, which reads a measured size distribution.
@@ -236,7 +237,10 @@ The same map is the command `polysusp predict`, which reads a measured size dist
 
 = Reproduction scorecard <sec:scorecard>
 @tab:claims confronts each quantitative statement of the paper with our value and its error,
-and @tab:scorecard condenses the verdicts: of #score.claims-total statements,
+and @tab:scorecard condenses the verdicts. A verdict takes our interval as the value plus or
+minus $t$ standard errors, $t$ the Student quantile of the error's degrees of freedom at the
+level of two normal standard deviations; an error whose run holds fewer than 8 independent
+samples, or a point at $phi >= 0.58$ with fewer than 3 seeds, decides nothing. Of #score.claims-total statements,
 #score.verdict-summary.
 The criterion of each test is recorded in `results/tables/claims.csv`.
 

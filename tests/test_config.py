@@ -51,7 +51,7 @@ def test_unknown_key_inside_a_list_item_has_the_index_in_its_path():
 
 
 @pytest.mark.parametrize("cfg, expected", [
-    ({"tier": "huge"}, "config key tier: 'huge' is not one of ['smoke', 'default', 'paper']"),
+    ({"tier": "huge"}, "config key tier: 'huge' is not one of ['smoke', 'default', 'decide', 'paper']"),
     (_cfg(psd={"n_particles": "many"}), "config key psd.n_particles: 'many' is not of type "),
     (_cfg(psd={"hist_alpha": 0.5}), "config key psd.hist_alpha: 0.5 is greater than the maximum "),
     (_cfg(psd={"cases": {"normal": [0.1, -0.2]}}),

@@ -7,17 +7,11 @@ import pytest
 from scipy import stats as sst
 
 from polysusp.errors import UserError
-from polysusp.stats import (LEVEL, MIN_INDEPENDENT, MIN_SEEDS, Estimate, ar1_sem,
+from polysusp.stats import (LEVEL, MIN_INDEPENDENT, MIN_SEEDS, Estimate, ar1_sem, ar1_series,
                             integrated_time, seed_mean, t_factor, time_average, welch_dof)
 
 
-def _ar1(rng, n, rho):
-    e = rng.standard_normal(n) * np.sqrt(1 - rho**2)
-    x = np.empty(n)
-    x[0] = rng.standard_normal()
-    for i in range(1, n):
-        x[i] = rho * x[i - 1] + e[i]
-    return x
+_ar1 = ar1_series
 
 
 def _rho(tau):

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
+import itertools
 import math
 import shutil
 import subprocess
@@ -98,12 +99,19 @@ def z_scores(est: list) -> tuple[np.ndarray, np.ndarray]:
     return np.array(z), np.array(ok)
 
 
-def group_z(est: list, m: int) -> np.ndarray:
-    """Points of ``m`` seeds (consecutive groups) against the mean of all other seeds."""
+def group_z(est: list, m: int, every: bool = False) -> np.ndarray:
+    """Points of ``m`` seeds against the mean of all other seeds: disjoint consecutive
+    groups, or ``every`` subset of m seeds (correlated z, but a steadier rms)."""
     z = []
-    for g in range(len(est) // m):
-        grp = est[g * m:(g + 1) * m]
-        rest = est[:g * m] + est[(g + 1) * m:]
+    k = len(est)
+    subsets = (itertools.combinations(range(k), m) if every
+               else (range(g * m, (g + 1) * m) for g in range(k // m)))
+    for idx in subsets:
+        idx = set(idx)
+        grp = [e for i, e in enumerate(est) if i in idx]
+        rest = [e for i, e in enumerate(est) if i not in idx]
+        if not rest:
+            continue
         a, b = seed_mean(grp), seed_mean(rest)
         dof = welch_dof([a.err, b.err], [a.dof, b.dof])
         if dof >= 1:
@@ -136,8 +144,14 @@ def report(args) -> int:
         for m in (MIN_SEEDS, 2 * MIN_SEEDS):
             zg = group_z(est, m)
             if zg.size >= 2:
-                print(f"  points of {m} seeds: {zg.size} groups, rms z {np.sqrt(np.mean(zg**2)):.2f}"
-                      f", |z| > 2 in {int(np.sum(np.abs(zg) > 2))}, largest |z| {np.abs(zg).max():.2f}")
+                print(f"  points of {m} seeds: {zg.size} disjoint groups, rms z "
+                      f"{np.sqrt(np.mean(zg**2)):.2f}, |z| > 2 in {int(np.sum(np.abs(zg) > 2))}, "
+                      f"largest |z| {np.abs(zg).max():.2f}")
+        za = group_z(est, MIN_SEEDS, every=True)
+        if za.size:
+            print(f"  every set of {MIN_SEEDS} seeds ({za.size}, correlated): rms z "
+                  f"{np.sqrt(np.mean(za**2)):.2f}, |z| > 2 in {np.mean(np.abs(za) > 2):.1%} "
+                  "(4.6 % expected)")
         if args.verbose:
             for k, e in enumerate(est):
                 print(f"    seed {k + 1:3d}: {e.mean:10.4g} +- {e.err:8.3g} (dof {e.dof:5.1f}, tau "

@@ -20,17 +20,7 @@ import math
 import numpy as np
 from scipy import stats as sst
 
-from polysusp.stats import ar1_sem, time_average
-
-
-def ar1(rng, n: int, rho: float) -> np.ndarray:
-    """Stationary AR(1) series of unit variance and lag-1 correlation rho."""
-    e = rng.standard_normal(n) * math.sqrt(1 - rho**2)
-    x = np.empty(n)
-    x[0] = rng.standard_normal()
-    for i in range(1, n):
-        x[i] = rho * x[i - 1] + e[i]
-    return x
+from polysusp.stats import ar1_sem, ar1_series, time_average
 
 
 def fixed_blocks(x, nb=4):
@@ -90,7 +80,7 @@ def main(argv=None) -> int:
             exact = ar1_sem(1.0, rho, n)
             rows = {k: [] for k in est}
             for _ in range(args.reps):
-                x = ar1(rng, n, rho)
+                x = ar1_series(rng, n, rho)
                 for k, f in est.items():
                     m, e, dof = f(x)
                     ok = dof >= 1 and math.isfinite(e)

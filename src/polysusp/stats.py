@@ -200,3 +200,15 @@ def ar1_sem(sigma: float, rho: float, n: int) -> float:
     k = np.arange(1, n)
     factor = 1.0 + 2.0 * np.sum((1.0 - k / n) * rho**k)
     return float(sigma * np.sqrt(factor / n))
+
+
+def ar1_series(rng: np.random.Generator, n: int, rho: float) -> np.ndarray:
+    """A stationary AR(1) series of n samples, zero mean, unit variance and lag-1
+    correlation ``rho`` (integrated time (1 + rho) / (2 (1 - rho)) samples): test data with a
+    known standard error of the mean (:func:`ar1_sem`)."""
+    e = rng.standard_normal(n) * math.sqrt(1.0 - rho**2)
+    x = np.empty(n)
+    x[0] = rng.standard_normal()
+    for i in range(1, n):
+        x[i] = rho * x[i - 1] + e[i]
+    return x

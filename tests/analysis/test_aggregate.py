@@ -187,9 +187,10 @@ def test_layering_threshold_is_read_from_the_dataset(rheo):
         ag.layered_points(layered)
 
 
-def test_runs_of_different_models_are_refused_kn_may_differ(tmp_path):
+def _mono_runs(tmp_path, extra_attrs) -> list[str]:
+    """Synthetic mono runs at phi 0.5, seeds 1.., with extra run-file attributes each."""
     paths = []
-    for seed, extra in ((1, {}), (2, {"param_kn": 2e4, "param_kt": 1e4}), (3, {"param_mu": 1.0})):
+    for seed, extra in enumerate(extra_attrs, start=1):
         p = tmp_path / f"case~mono/phi~0.50/seed~{seed}.nc"
         write_synthetic_run(p, "mono", 0.5, seed, n_particles=24, strain=3.0, transient=0.5)
         if extra:
@@ -198,6 +199,11 @@ def test_runs_of_different_models_are_refused_kn_may_differ(tmp_path):
             ds.attrs.update(extra)
             ds.to_netcdf(p)
         paths.append(str(p))
+    return paths
+
+
+def test_runs_of_different_models_are_refused_kn_may_differ(tmp_path):
+    paths = _mono_runs(tmp_path, ({}, {"param_kn": 2e4, "param_kt": 1e4}, {"param_mu": 1.0}))
     assert ag.build_rheology(paths[:2]).attrs["param_mu"] == 0.2  # kn, kt are per run
     with pytest.raises(UserError, match=r"disagree on model parameter mu: 0.2 in mono "
                                         r"phi=0.50 seed=1, 1.0 in mono phi=0.50 seed=3"):
@@ -205,3 +211,21 @@ def test_runs_of_different_models_are_refused_kn_may_differ(tmp_path):
     with pytest.raises(UserError, match="tc: 0.001 in a, not recorded in b"):
         ag.run_parameters([{"param_tc": 1e-3}, {}], ["a", "b"])
     assert ag.run_parameters([{"param_solver": "pcg"}] * 2, ["a", "b"]) == {"param_solver": "pcg"}
+
+
+def test_per_run_cpu_and_wall_seconds_are_kept_per_seed(tmp_path):
+    """cpu_seconds and wall_seconds of each run file (polysusp.sim.run) on (case, phi, seed),
+    in seconds; NaN for a run file without them (written before they were recorded)."""
+    paths = _mono_runs(tmp_path, ({"cpu_seconds": 12.5, "wall_seconds": 14.0, "n_attempts": 1},
+                                  None))
+    rheo = ag.build_rheology(paths, phis=[0.5, 0.6])
+    for name, value in (("cpu_seconds", 12.5), ("wall_seconds", 14.0)):
+        var = rheo[name]
+        assert var.dims == ("case", "phi", "seed")
+        assert var.attrs["units"] == "s" and "start" in var.attrs["long_name"]
+        assert float(var.sel(case="mono", phi=0.5, seed=1)) == value
+        assert np.isnan(var.sel(case="mono", phi=0.5, seed=2))
+        assert np.isnan(var.sel(case="mono", phi=0.6)).all()  # not simulated
+    from polysusp.sim.output import without_timing
+
+    assert "cpu_seconds" not in without_timing(rheo)

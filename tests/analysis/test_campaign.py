@@ -176,3 +176,19 @@ def test_precision_targeted_groups():
         {"name": "b", "mono": True, "phi": [0.6], "target_error": 0.1, "max_strain": 9.0}]}}
     with pytest.raises(UserError, match="target_error"):
         cp.expand_campaign(clash)
+
+
+def test_claim_runs_are_the_runs_of_the_groups_naming_the_claim():
+    cfg = {"simulation": {"n_particles": 100, "strain": 4.0, "transient": 1.0, "seeds": [1]},
+           "campaign": {"groups": [
+               {"name": "a", "mono": True, "phi": [0.5, 0.6], "claims": ["phi_m_mono"]},
+               {"name": "b", "mono": True, "phi": [0.6], "seeds": [1, 2, 3],
+                "claims": ["phi_m_mono", "reduction_normal_a0.20"]},
+               {"name": "c", "normal": {"alpha": [0.2]}, "phi": [0.6]}]}}
+    assert cp.claim_keys(cfg) == ["phi_m_mono", "reduction_normal_a0.20"]
+    runs = cp.claim_runs(cfg, "phi_m_mono")
+    assert [(j.case, j.phi_str, j.seed) for j in runs] == [
+        ("mono", "0.50", 1), ("mono", "0.60", 1), ("mono", "0.60", 2), ("mono", "0.60", 3)]
+    assert {j.case for j in cp.claim_runs(cfg, "reduction_normal_a0.20")} == {"mono"}
+    with pytest.raises(UserError, match="no campaign group names the claim 'collapse'"):
+        cp.claim_runs(cfg, "collapse")

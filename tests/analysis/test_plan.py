@@ -61,3 +61,36 @@ def test_claims_plan_errors_are_one_line(tmp_path, capsys):
     assert main(["claims-plan", str(tmp_path / "old.csv"), "--measured",
                  str(REPO / "config/config.yaml")]) == 2
     assert "lacks columns" in capsys.readouterr().err
+
+
+def test_claims_plan_cpu_from_the_runs_behind_each_claim(tmp_path, capsys):
+    """--runs: a claim needs factor x the CPU of the runs of the groups naming it (at least
+    once that CPU); a claim without its own groups, factor x the whole tier's."""
+    import numpy as np
+    import xarray as xr
+    import yaml
+
+    from polysusp.analysis.campaign import expand_campaign
+
+    cfg = {"simulation": {"n_particles": 100, "strain": 4.0, "transient": 1.0, "seeds": [1]},
+           "campaign": {"groups": [
+               {"name": "mono", "mono": True, "phi": [0.5, 0.6], "claims": ["phi_m_mono"]},
+               {"name": "poly", "normal": {"alpha": [0.2]}, "phi": [0.6]}]}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    for j in expand_campaign(cfg):
+        path = tmp_path / "results" / j.path.removeprefix("results/")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        xr.Dataset({"x": ("t", np.zeros(2))}, attrs={"cpu_seconds": 900.0}).to_netcdf(path)
+    pd.DataFrame({"key": ["phi_m_mono", "other"], "claim": ["mono phi_m", "other"],
+                  "verdict": ["inconclusive"] * 2, "error": [0.02, 0.01],
+                  "needed_error": [0.01, 0.02]}).to_csv(tmp_path / "t.csv", index=False)
+    assert main(["claims-plan", str(tmp_path / "t.csv"), "--measured", str(tmp_path / "c.yaml"),
+                 "--runs", str(tmp_path / "results")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "core-h" in lines[1]
+    got = {ln.split()[-1]: ln for ln in lines[2:]}
+    assert " 2 " in got["phi_m"] + " "      # 4 x 1800 s = 2.0 core-hours
+    assert "0.75" in got["other"]          # max(0.25, 1) x 2700 s
+    assert main(["claims-plan", str(tmp_path / "t.csv"), "--measured", str(tmp_path / "c.yaml"),
+                 "--runs", str(tmp_path / "nowhere")]) == 2
+    assert "does not exist" in capsys.readouterr().err

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import signal
 import subprocess
@@ -238,6 +239,7 @@ def test_sigkill_and_resume_real_engine(tmp_path):
         for name in r.data_vars:
             np.testing.assert_array_equal(r[name].values, o[name].values, err_msg=name)
         assert r.attrs["n_steps_total"] == o.attrs["n_steps_total"]
+        assert r.attrs["n_attempts"] == 1 and o.attrs["n_attempts"] == 2
     assert not ckpt.exists()
 
 
@@ -256,8 +258,11 @@ def test_sigterm_writes_checkpoint(tmp_path):
     assert (tmp_path / "r.nc.ckpt").exists() and not (tmp_path / "r.nc").exists()
 
 
-def test_same_command_same_bytes(tmp_path):
-    """Issue 7: the same options and seed give bitwise-identical run files (separate processes)."""
+def test_same_command_same_run_file(tmp_path):
+    """Issue 7: the same options and seed give identical run files (separate processes), but
+    for what each run cost (polysusp.sim.output.TIMING_ATTRS) and a commit in between."""
+    from polysusp.sim.output import without_timing
+
     prog, args = _cli("--bidisperse", 2, 0.65, "--n", 60, "--phi", 0.5, "--strain", 0.02,
                       "--seed", 2, "--snapshots", 1, "--no-progress")
     files = []
@@ -266,12 +271,13 @@ def test_same_command_same_bytes(tmp_path):
                        capture_output=True)
         files.append(tmp_path / name)
     with xr.open_dataset(files[0]) as a, xr.open_dataset(files[1]) as b:
-        same_commit = a.attrs["git_commit"] == b.attrs["git_commit"]
-        a.attrs.pop("git_commit")
+        for ds in (a, b):
+            assert ds.attrs["n_attempts"] == 1
+            assert 0 < ds.attrs["cpu_seconds"] <= ds.attrs["wall_seconds"] * os.cpu_count() + 0.1
+        a, b = without_timing(a), without_timing(b)
+        a.attrs.pop("git_commit")  # another engineer may commit between the two runs
         b.attrs.pop("git_commit")
         assert a.identical(b)
-    if same_commit:  # another engineer may commit between the two runs
-        assert files[0].read_bytes() == files[1].read_bytes()
 
 
 def _mutations():

@@ -24,7 +24,8 @@ import xarray as xr
 
 from polysusp.errors import SimulationError, UserError
 from polysusp.sim.box import le_offset, wrap_positions
-from polysusp.sim.checkpoint import CheckpointWarning, read_checkpoint
+from polysusp.sim.checkpoint import CheckpointWarning, read_checkpoint, write_checkpoint
+from polysusp.sim.output import TIMING_ATTRS, without_timing
 from polysusp.sim.run import RunSpec, run_simulation
 
 HERE = Path(__file__).resolve().parent
@@ -214,6 +215,17 @@ def run(spec, path, engine_cls=FakeEngine, **kw):
     return run_simulation(spec, path, engine_cls=engine_cls, **kw)
 
 
+def assert_same_run(a, b, drop=()):
+    """Run files ``a`` and ``b`` are identical but for what the runs cost (TIMING_ATTRS) and
+    the attributes ``drop``."""
+    with xr.open_dataset(a) as x, xr.open_dataset(b) as y:
+        x, y = without_timing(x), without_timing(y)
+        for ds in (x, y):
+            for name in drop:
+                ds.attrs.pop(name)
+        assert x.identical(y)
+
+
 def test_time_series_layout_and_first_sample(tmp_path):
     spec = fake_spec(snapshots=3)
     out = run(spec, tmp_path / "r.nc")
@@ -269,10 +281,19 @@ def test_strain_zero_gives_single_sample(tmp_path):
         assert np.isfinite(ds.stress_hyd.values).all()
 
 
-def test_same_inputs_same_bytes(tmp_path):
+def test_same_inputs_same_bytes(tmp_path, monkeypatch):
+    """The same inputs give the same run file but for its timing attributes, and the same
+    bytes when the clocks read the same."""
     spec = fake_spec(snapshots=2)
-    a = run(spec, tmp_path / "a.nc").read_bytes()
-    b = run(spec, tmp_path / "b.nc").read_bytes()
+    a, b = run(spec, tmp_path / "a.nc"), run(spec, tmp_path / "b.nc")
+    assert_same_run(a, b)
+    with xr.open_dataset(a) as x, xr.open_dataset(b) as y:
+        assert x.attrs["cpu_seconds"] < y.attrs["cpu_seconds"]  # the same process, later
+    import polysusp.sim.run as sim_run
+
+    monkeypatch.setattr(sim_run, "process_seconds", lambda: (1.5, 2.5))
+    a = run(spec, tmp_path / "c.nc").read_bytes()
+    b = run(spec, tmp_path / "d.nc").read_bytes()
     assert a == b
 
 
@@ -285,8 +306,9 @@ def test_resume_after_crash_is_bit_identical(tmp_path):
     state = read_checkpoint(ckpt)
     assert 0 < state["engine"]["n_steps"] <= 120 and state["acc"]["k_next"] > 1
     run(fake_spec(), out, resume=True)
+    assert_same_run(ref, out)
     with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
-        assert r.identical(o)
+        assert r.attrs["n_attempts"] == 1 and o.attrs["n_attempts"] == 2
     assert not ckpt.exists()
 
 
@@ -299,16 +321,25 @@ class NoStepEngine(FakeEngine):
 
 def test_kept_final_checkpoint_rewrites_lost_run_file_without_a_step(tmp_path):
     """The workflow's case: the run finished, the scheduler deleted its run file anyway."""
-    ref = run(fake_spec(), tmp_path / "ref.nc").read_bytes()
+    ref = run(fake_spec(), tmp_path / "ref.nc")
     out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
     run(fake_spec(), out, keep_checkpoint=True)
-    assert out.read_bytes() == ref and ckpt.exists()
-    assert read_checkpoint(ckpt)["acc"]["k_next"] == fake_spec().n_intervals + 1
+    assert_same_run(out, ref)
+    assert ckpt.exists()
+    final = read_checkpoint(ckpt)
+    assert final["acc"]["k_next"] == fake_spec().n_intervals + 1
+    with xr.open_dataset(out) as ds:  # the final checkpoint holds the run file's timing
+        assert final["timing"] == {k: ds.attrs[k] for k in TIMING_ATTRS}
     out.unlink()
     run(fake_spec(), out, resume=True, keep_checkpoint=True, engine_cls=NoStepEngine)
-    assert out.read_bytes() == ref and ckpt.exists()
+    assert_same_run(out, ref)
+    assert ckpt.exists()
+    with xr.open_dataset(out) as ds:  # the first attempt's seconds plus this one's
+        assert ds.attrs["n_attempts"] == 2
+        assert ds.attrs["cpu_seconds"] > final["timing"]["cpu_seconds"]
     run(fake_spec(), out, resume=True, engine_cls=NoStepEngine)  # without the flag: removed
-    assert out.read_bytes() == ref and not ckpt.exists()
+    assert_same_run(out, ref)
+    assert not ckpt.exists()
 
 
 def test_remove_finished_checkpoints_keeps_unfinished_ones(tmp_path):
@@ -340,14 +371,15 @@ def test_kn_tuning_during_transient_and_exact_resume(tmp_path):
             engine_cls=crashing(400))
     assert read_checkpoint(tmp_path / "r.nc.ckpt")["springs"]["kn"] > 1e4
     run(spec, out, resume=True)
-    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
-        assert r.identical(o)
+    assert_same_run(ref, out)
 
 
 def test_resume_without_checkpoint_starts_afresh(tmp_path):
     ref = run(fake_spec(), tmp_path / "ref.nc")
     out = run(fake_spec(), tmp_path / "r.nc", resume=True)
-    assert ref.read_bytes() == out.read_bytes()
+    assert_same_run(ref, out)
+    with xr.open_dataset(out) as ds:
+        assert ds.attrs["n_attempts"] == 1
 
 
 def test_corrupt_checkpoint_is_ignored_with_warning(tmp_path):
@@ -359,7 +391,7 @@ def test_corrupt_checkpoint_is_ignored_with_warning(tmp_path):
     ckpt.write_bytes(data[: len(data) // 2])  # truncated
     with pytest.warns(CheckpointWarning, match="truncated"):
         run(fake_spec(), out, resume=True)
-    assert ref.read_bytes() == out.read_bytes()
+    assert_same_run(ref, out)
 
 
 def test_checkpoint_of_other_run_is_ignored(tmp_path):
@@ -370,7 +402,7 @@ def test_checkpoint_of_other_run_is_ignored(tmp_path):
     other = fake_spec(sample_interval=0.02)
     with pytest.warns(CheckpointWarning, match="different inputs"):
         run(other, out, resume=True)
-    assert out.read_bytes() == run(other, tmp_path / "ref.nc").read_bytes()
+    assert_same_run(out, run(other, tmp_path / "ref.nc"))
 
 
 def test_simulation_error_leaves_no_result_and_keeps_checkpoint(tmp_path):
@@ -442,9 +474,93 @@ def test_sigkill_and_resume_bit_identical(tmp_path):
     with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
         for name in r.data_vars:
             np.testing.assert_array_equal(r[name].values, o[name].values, err_msg=name)
-        for ds in (r, o):  # other engineers may commit between the two processes
-            ds.attrs.pop("git_commit")
-        assert r.identical(o)
+        assert 2 <= o.attrs["n_attempts"] <= 3  # an attempt killed before its checkpoint: none
+    assert_same_run(ref, out, drop=["git_commit"])  # others may commit between the processes
+
+
+# ------------------------------------------------------------------ what a run cost
+TIMING_SCRIPT = textwrap.dedent("""
+    import sys
+    sys.path.insert(0, {here!r})
+    from test_run import FakeEngine, fake_spec
+    from polysusp.sim.run import process_seconds, run_simulation
+    before = process_seconds()  # start-up: the interpreter and the imports
+    run_simulation(fake_spec(strain=0.3), sys.argv[1], progress=False, engine_cls=FakeEngine)
+    print(*before)
+""")
+
+
+def test_run_file_records_cpu_and_wall_seconds_of_its_process(tmp_path):
+    """cpu_seconds is the CPU time of the whole process, start-up included, wall_seconds the
+    wall time since it started: bounded by what the parent measures of the child."""
+    import resource
+
+    script = tmp_path / "job.py"
+    script.write_text(TIMING_SCRIPT.format(here=str(HERE)))
+    out = tmp_path / "r.nc"
+    one = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                            "NUMBA_NUM_THREADS")}  # one thread: CPU <= wall
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path), **one}
+    ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    res = subprocess.run([sys.executable, str(script), str(out)], env=env, check=True,
+                         capture_output=True, text=True, timeout=300)
+    wall = time.monotonic() - t0
+    ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (ru1.ru_utime + ru1.ru_stime) - (ru0.ru_utime + ru0.ru_stime)
+    cpu_before, wall_before = map(float, res.stdout.split())
+    with xr.open_dataset(out) as ds:
+        a = {k: ds.attrs[k] for k in TIMING_ATTRS}
+    assert a["n_attempts"] == 1
+    assert 0 < cpu_before < a["cpu_seconds"] <= cpu + 0.05, (a, cpu_before, cpu)
+    assert a["cpu_seconds"] >= 0.6 * cpu  # after the run file is built: its writing, the exit
+    assert 0 < wall_before < a["wall_seconds"] <= wall + 0.05, (a, wall_before, wall)
+    assert a["cpu_seconds"] <= a["wall_seconds"] * 1 + 0.1  # one thread
+
+
+def test_resumed_run_adds_the_seconds_of_earlier_attempts(tmp_path):
+    """The checkpoint carries the CPU and wall seconds so far; a resume adds its own."""
+    from polysusp.sim.run import process_seconds
+
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    with pytest.raises(Crash):
+        run(fake_spec(checkpoint_every=0.002), out, engine_cls=crashing(120))
+    earlier = read_checkpoint(ckpt)["timing"]
+    cpu0, wall0 = process_seconds()
+    assert earlier["n_attempts"] == 1
+    assert 0 < earlier["cpu_seconds"] <= cpu0 and 0 < earlier["wall_seconds"] <= wall0
+    assert earlier["cpu_seconds"] <= earlier["wall_seconds"] * os.cpu_count() + 0.1
+    run(fake_spec(), out, resume=True)
+    cpu1, wall1 = process_seconds()
+    with xr.open_dataset(out) as ds:
+        a = dict(ds.attrs)
+    assert a["n_attempts"] == 2
+    assert earlier["cpu_seconds"] + cpu0 <= a["cpu_seconds"] <= earlier["cpu_seconds"] + cpu1
+    assert (earlier["wall_seconds"] + wall0 <= a["wall_seconds"]
+            <= earlier["wall_seconds"] + wall1)
+
+
+def test_checkpoint_without_timing_gives_unknown_seconds(tmp_path):
+    """A checkpoint written before the seconds were recorded: NaN (unknown), not too few."""
+    out, ckpt = tmp_path / "r.nc", tmp_path / "r.nc.ckpt"
+    with pytest.raises(Crash):
+        run(fake_spec(checkpoint_every=0.002), out, engine_cls=crashing(120))
+    payload = read_checkpoint(ckpt)
+    del payload["timing"]
+    write_checkpoint(ckpt, payload)
+    run(fake_spec(), out, resume=True)
+    assert_same_run(out, run(fake_spec(), tmp_path / "ref.nc"))
+    with xr.open_dataset(out) as ds:
+        assert np.isnan(ds.attrs["cpu_seconds"]) and np.isnan(ds.attrs["wall_seconds"])
+        assert ds.attrs["n_attempts"] == 2
+
+
+def test_without_timing_drops_the_timing_attributes_and_variables():
+    ds = xr.Dataset({"eta_r": ("t", [1.0]), "cpu_seconds": ("seed", [2.0])},
+                    attrs={"seed": 1, "cpu_seconds": 3.0, "wall_seconds": 4.0, "n_attempts": 1})
+    out = without_timing(ds)
+    assert list(out.data_vars) == ["eta_r"] and out.attrs == {"seed": 1}
+    assert "cpu_seconds" in ds and ds.attrs["n_attempts"] == 1  # the input is unchanged
 
 
 def real_spec(**kw):
@@ -472,8 +588,8 @@ def test_real_engine_crash_and_resume_bit_identical(tmp_path):
         run(real_spec(snapshots=1, checkpoint_every=0.02), out, engine_cls=CrashingEngine)
     assert 0 < read_checkpoint(tmp_path / "r.nc.ckpt")["engine"]["n_steps"] <= 90
     run(real_spec(snapshots=1), out, resume=True, engine_cls=Engine)
-    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
-        assert r.identical(o)
+    assert_same_run(ref, out)
+    with xr.open_dataset(ref) as r:
         assert r.sizes["time"] == 11 and r.attrs["n_steps_total"] > 90
 
 
@@ -540,8 +656,7 @@ def test_target_error_run_resumes_bit_identical(tmp_path):
     with pytest.raises(Crash):
         run(fake_spec(checkpoint_every=0.002, **kw), out, engine_cls=crashing(150))
     run(fake_spec(**kw), out, resume=True)
-    with xr.open_dataset(ref) as r, xr.open_dataset(out) as o:
-        assert r.identical(o)
+    assert_same_run(ref, out)
     # a fixed-length run's checkpoint is not a targeted run's (and vice versa)
     assert fake_spec(**kw).fingerprint() != fake_spec(strain=0.6).fingerprint()
 

@@ -29,7 +29,7 @@ CONFIG = {
             {"name": "zeta", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.35, 0.65]},
              "phi": [0.60]},
             {"name": "collapse", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
-             "phi": [0.45, 0.50, 0.55, 0.60]},
+             "phi": [0.45, 0.50, 0.55, 0.60], "claims": ["phi_m_mono"]},
             {"name": "poly", "normal": {"alpha": [0.20]}, "equivalent": True,
              "phi": [0.55, 0.60]},
         ],
@@ -102,3 +102,22 @@ def test_particle_stress_and_pair_distribution(workdir):
     with xr.open_dataset(tmp / "results/datasets/pair_distribution.nc") as pd:
         assert set(pd["case"].values) == {"bi_d2_z0.35", "bi_d2_z0.65"}
         assert pd["g"].dims == ("case", "pair", "x", "y")
+
+
+def test_per_claim_target_uses_its_groups_runs(workdir):
+    """claim_<key> aggregates and fits exactly the runs of the groups naming the claim and
+    writes its row; on these runs (mono at every phi) it equals the full table's row."""
+    tmp, _, _ = workdir
+    proc = run_snakemake(tmp, CONFIG, ["claim_phi_m_mono"])
+    out = proc.stdout + proc.stderr
+    assert "rule claim_row:" in out and "rule simulate" not in out
+    with open(tmp / "results/claims/phi_m_mono.csv") as fh:
+        (row,) = list(csv.DictReader(fh))
+    with open(tmp / "results/tables/claims.csv") as fh:
+        full = {r["key"]: r for r in csv.DictReader(fh)}
+    assert row["key"] == "phi_m_mono"
+    assert row["our_value"] == full["phi_m_mono"]["our_value"]
+    assert row["verdict"] == full["phi_m_mono"]["verdict"]
+    bad = run_snakemake(tmp, CONFIG, ["results/claims/collapse.csv"], check=False)
+    assert bad.returncode != 0 and "no campaign group names the claim 'collapse'" in (
+        bad.stdout + bad.stderr)

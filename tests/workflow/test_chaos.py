@@ -6,7 +6,10 @@ SIGKILL at a seeded random moment, five times in a row; after each kill what a u
 after a crash follows: ``snakemake --unlock``, then ``snakemake --rerun-incomplete`` (which is
 the run killed next). The last run is allowed to finish. Every output under ``results/``
 (run files, size distributions, datasets, fits, tables, figures, the paper) must then be
-byte-identical to the reference; logs and Snakemake's benchmark timings are not outputs.
+byte-identical to the reference; logs and Snakemake's benchmark timings are not outputs. The
+run files and rheology.nc record what each run cost (polysusp.sim.output.TIMING_ATTRS: CPU and
+wall seconds, attempts), which differs from run to run: those netCDF files must be identical
+once it is removed (polysusp.sim.output.without_timing), and nothing else may differ.
 
 The fast version (CI) runs a reduced smoke tier (7 runs, N = 50, 0.3 strain); the full one
 the whole smoke tier (``POLYSUSP_CHAOS_FULL=1 python -m pytest tests/workflow/test_chaos.py``).
@@ -24,7 +27,10 @@ import time
 from pathlib import Path
 
 import pytest
+import xarray as xr
 import yaml
+
+from polysusp.sim.output import TIMING_ATTRS, without_timing
 
 from .conftest import REPO, SNAKEFILE
 
@@ -101,6 +107,15 @@ def _outputs(workdir: Path) -> dict[str, bytes]:
             if p.is_file() and p.relative_to(root).parts[0] not in NOT_OUTPUTS}
 
 
+def _same_but_timing(a: Path, b: Path) -> bool:
+    """Whether netCDF files ``a`` and ``b`` differ only in TIMING_ATTRS (and do carry them)."""
+    if a.suffix != ".nc":
+        return False
+    x, y = xr.load_dataset(a), xr.load_dataset(b)
+    timed = any(n in x.attrs or n in x.variables for n in TIMING_ATTRS)
+    return timed and without_timing(x).identical(without_timing(y))
+
+
 def chaos(tmp_path: Path, config: dict, kills: int = KILLS, seed: int = SEED,
           shrink: bool = False) -> dict:
     """Reference run, then ``kills`` SIGKILLs at random moments and a final run; returns
@@ -126,7 +141,8 @@ def chaos(tmp_path: Path, config: dict, kills: int = KILLS, seed: int = SEED,
     _run(hit, "--rerun-incomplete")
     a, b = _outputs(ref), _outputs(hit)
     assert sorted(a) == sorted(b), f"different files: {sorted(set(a) ^ set(b))}"
-    differ = [name for name in a if a[name] != b[name]]
+    differ = [name for name in a if a[name] != b[name]
+              and not _same_but_timing(ref / "results" / name, hit / "results" / name)]
     assert not differ, f"outputs differ after {killed} kills at {moments} s: {differ}"
     leftovers = [p for p in (hit / "results").rglob("*") if p.name.endswith((".ckpt", ".tmp"))]
     assert not leftovers, f"left behind: {leftovers}"

@@ -1,5 +1,6 @@
 """A simulate job killed with SIGKILL and rerun by Snakemake resumes from its checkpoint and
-ends with the same run file as an uninterrupted job (issue 7, "Faults")."""
+ends with the same run file as an uninterrupted job (issue 7, "Faults"), but for what the
+run cost (polysusp.sim.output.TIMING_ATTRS: the seconds of both attempts, 2 attempts)."""
 
 import os
 import signal
@@ -11,6 +12,8 @@ import numpy as np
 import pytest
 import xarray as xr
 import yaml
+
+from polysusp.sim.output import without_timing
 
 from .conftest import REPO, SNAKEFILE, run_snakemake
 
@@ -64,3 +67,9 @@ def test_sigkill_then_rerun_incomplete_gives_identical_run_file(tmp_path):
         for name in SERIES:
             np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
         np.testing.assert_array_equal(a["stress_hyd"].values, b["stress_hyd"].values)
+        assert a.attrs["n_attempts"] == 1 and b.attrs["n_attempts"] == 2
+        assert a.attrs["cpu_seconds"] > 0 and b.attrs["cpu_seconds"] > 0
+        a, b = without_timing(a), without_timing(b)
+        for ds in (a, b):  # another engineer may commit between the two jobs
+            ds.attrs.pop("git_commit")
+        assert a.identical(b)

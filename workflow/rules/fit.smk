@@ -1,6 +1,8 @@
 # Fit stage: Maron-Pierce phi_m per case and the paper-statement checks.
 # Logic: polysusp.analysis.fitting, polysusp.analysis.claims.
 # (snakemake --lint asks for conda/containers: none are reachable here, see docs/design.md.)
+from polysusp.analysis.campaign import claim_keys
+
 CLAIMS = config["campaign"]["claims"]
 
 
@@ -49,6 +51,43 @@ rule claims_table:
         collapse_tolerance=CLAIMS["collapse_tolerance"],
     script:
         "../scripts/claims_table.py"
+
+
+rule claim_row:
+    """One claim on exactly the runs of the groups that name it (campaign group key claims):
+    results/claims/{key}.csv and .tex; target claim_<key>."""
+    input:
+        runs=CAMPAIGN.claim_files,
+        src=package_sources("analysis"),
+    output:
+        csv=ensure("results/claims/{key}.csv", non_empty=True),
+        tex=ensure("results/claims/{key}.tex", non_empty=True),
+    wildcard_constraints:
+        key=r"[A-Za-z0-9_.]+",
+    log:
+        "results/logs/fit/claim_{key}.log",
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        phi=CLAIMS["phi"],
+        deltas=CLAIMS["deltas"],
+        collapse_tolerance=CLAIMS["collapse_tolerance"],
+        min_points=config["campaign"]["fit_min_points"],
+    script:
+        "../scripts/claim_row.py"
+
+
+for _key in claim_keys(config):
+
+    rule:
+        name:
+            f"claim_{_key}"
+        input:
+            f"results/claims/{_key}.csv",
+        localrule: True
 
 
 ALL_TARGETS.extend(

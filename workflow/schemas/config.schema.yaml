@@ -13,7 +13,7 @@ properties:
       Name of the campaign size: smoke (CI, minutes), default (plain `snakemake -j2`),
       paper (the full campaign of the paper). Recorded in every dataset.
     type: string
-    enum: [smoke, default, paper]
+    enum: [smoke, default, decide, paper]
     default: default
 
   psd:
@@ -354,6 +354,13 @@ properties:
               type: array
               items: {type: integer, minimum: 0}
               minItems: 1
+            claims:
+              description: >-
+                Keys of the claims (column key of claims.csv) this group's runs decide: the
+                target claim_<key> runs the runs of every group naming it and writes
+                results/claims/<key>.csv.
+              type: array
+              items: {type: string, pattern: "^[A-Za-z0-9_.]+$"}
             target_error:
               description: Precision target of this group (default simulation.target_error).
               type: [number, "null"]

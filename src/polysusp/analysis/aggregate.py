@@ -45,6 +45,15 @@ PER_RUN_PARAMETERS = ("param_kn", "param_kt")
 #: normal alpha = 0.15 at phi = 0.6, N = 200; docs/simulator.md "Error bars")
 SWITCHING_PHI = 0.58
 
+#: what each run cost, per seed: run-file attribute -> long_name (polysusp.sim.run; the
+#: attributes of polysusp.sim.output.TIMING_ATTRS that are seconds)
+RUN_COST = {
+    "cpu_seconds": "CPU seconds of the run's process, start-up included, summed over the "
+                   "attempts of a resumed run (NaN for run files without it)",
+    "wall_seconds": "wall seconds of the run's process since its start, summed over the "
+                    "attempts of a resumed run (NaN for run files without it)",
+}
+
 _LONG = {"eta_r": "relative viscosity", "N1": "first normal stress difference",
          "N2": "second normal stress difference", "Pi": "particle pressure"}
 _PART_LONG = {"": "", "_hyd": " (hydrodynamic part)", "_con": " (contact part)"}
@@ -190,6 +199,7 @@ def build_rheology(
     seed_errs = {n: np.full((nc, npf, ns), np.nan) for n in OBSERVABLES}
     tau = np.full((nc, npf, ns), np.nan)
     layer = np.full((nc, npf, ns), np.nan)
+    cost = {name: np.full((nc, npf, ns), np.nan) for name in RUN_COST}
     coords: dict[str, dict] = {}
     for (case, phi, seed), ds in zip(keys, runs):
         t = float(ds.attrs.get("transient", 0.0)) if transient is None else float(transient)
@@ -205,6 +215,8 @@ def build_rheology(
                 seed_errs[n][i, j, k] = est.err
             if n == "eta_r":
                 tau[i, j, k] = est.tau
+        for name in RUN_COST:  # run files written before they were recorded: NaN
+            cost[name][i, j, k] = float(ds.attrs.get(name, np.nan))
         if "layer_order" in ds:  # run files written before it was stored: NaN
             after = strain >= t - 1e-9
             if after.any():
@@ -259,6 +271,8 @@ def build_rheology(
                                "post-transient mean of the layer structure factor S_y "
                                "(largest over seeds; polysusp.sim.structure): 2-3 disordered, "
                                f"> {LAYERED:g} layered; NaN for run files without it")
+    for name, long_name in RUN_COST.items():
+        data[name] = _var(cost[name], ("case", "phi", "seed"), name, "s", long_name)
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
     cc = {}
     fill = {"family": "", "delta": np.nan, "zeta": np.nan, "zeta_realised": np.nan,

@@ -13,7 +13,8 @@ fractions ``phi`` at which to run them::
         - {name: finite_size, normal: {alpha: [0.2]}, phi: [0.6], n_particles: 2000}
 
 A group may override ``n_particles``, ``strain``, ``transient``, ``seeds``, ``target_error``
-and ``max_strain``. With ``target_error`` a job is precision-targeted (``polysusp simulate
+and ``max_strain``, and name in ``claims`` the claims (keys of the claims table) its runs
+decide (:func:`claim_keys`, :meth:`CampaignRules.claim_files`: the per-claim targets). With ``target_error`` a job is precision-targeted (``polysusp simulate
 --target-error``): ``strain`` is its least length, ``max_strain`` its cap (and what the
 scheduler is asked for). The union of all
 groups, deduplicated, is the job list; each job is one run file
@@ -255,6 +256,30 @@ def expand_campaign(config: dict) -> list[Job]:
     return out
 
 
+def _groups(config: dict) -> list[dict]:
+    groups = (config.get("campaign") or {}).get("groups") or []
+    if isinstance(groups, dict):
+        groups = [{"name": k, **v} for k, v in groups.items()]
+    return list(groups)
+
+
+def claim_keys(config: dict) -> list[str]:
+    """The claim keys named by the campaign's groups (``claims``), in order of appearance."""
+    return list(dict.fromkeys(k for g in _groups(config) for k in g.get("claims") or []))
+
+
+def claim_runs(config: dict, key: str) -> list[Job]:
+    """The jobs of the groups that name claim ``key``; UserError if none does."""
+    groups = [g for g in _groups(config) if key in (g.get("claims") or [])]
+    if not groups:
+        raise UserError(f"no campaign group names the claim {key!r} (group key claims); "
+                        f"claims named: {', '.join(claim_keys(config)) or 'none'}")
+    index = job_index(expand_campaign(config))
+    keys = {(j.case, j.phi_str, j.seed) for g in groups for j in
+            expand_campaign({**config, "campaign": {**config["campaign"], "groups": [g]}})}
+    return [index[k] for k in sorted(keys)]
+
+
 def _run_settings(job: Job) -> tuple:
     return (job.strain, job.transient, job.n_particles, job.target_error, job.max_strain)
 
@@ -453,6 +478,10 @@ class CampaignRules:
         res = estimate_resources(j.n_particles, j.strain_cap, self.sim["cost"],
                                  self.sim["threads"])
         return {k: v * int(attempt) for k, v in res.items()}
+
+    def claim_files(self, wildcards) -> list[str]:
+        """Input function of rule claim_row: run files of the claim ``wildcards.key``."""
+        return [j.path for j in claim_runs(self.config, wildcards.key)]
 
     def dataset_files(self, dataset: str):
         """Input function: run files of one dataset; UserError (only when asked) if none."""

@@ -37,13 +37,14 @@ from functools import partial
 import numpy as np
 import xarray as xr
 
+from ..errors import UserError
 from ..markup import tex_escape
 from ..stats import LEVEL, welch_dof
 from . import select
 from .aggregate import layered_points
 from .verdict import INF, VERDICTS, Criterion
 
-COLUMNS = ("claim", "paper_value", "null", "our_value", "error", "dof", "verdict",
+COLUMNS = ("key", "claim", "paper_value", "null", "our_value", "error", "dof", "verdict",
            "needed_error", "criterion")
 
 #: relative difference that counts as "different" in the claims of equality: the tolerance
@@ -87,6 +88,7 @@ class Claim:
     test: Criterion
     compute: Callable[[Inputs], Estimate] = field(compare=False)
     how: str = ""
+    key: str = ""  # short name: snakemake target claim_<key>, campaign group key ``claims``
 
     def row(self, inputs: Inputs) -> dict:
         """The claims-table row (:data:`COLUMNS`)."""
@@ -97,7 +99,8 @@ class Claim:
         if est.dof < 1 and math.isfinite(error):
             criterion += ("; not decidable: a point's error has too few independent samples "
                           "(or fewer than 3 seeds at phi >= 0.58)")
-        return {"claim": self.claim.format(phi=inputs.phi), "paper_value": self.paper_value,
+        return {"key": self.key, "claim": self.claim.format(phi=inputs.phi),
+                "paper_value": self.paper_value,
                 "null": self.null, "our_value": value, "error": error, "dof": float(est.dof),
                 "verdict": self.test.verdict(value, error, est.dof, est.interval),
                 "needed_error": self.test.needed_error(value), "criterion": criterion}
@@ -336,6 +339,17 @@ def _ln_fit(phi, y, s) -> float:
 
 
 def collapse_excess(inp: Inputs) -> Estimate:
+    """:func:`collapse_spread` over the points whose errors may decide (dof >= 1); without
+    any, over all points with 0 degrees of freedom (a value, but no verdict)."""
+    est = collapse_spread(inp, decidable_only=True)
+    if math.isfinite(est.value):
+        return est
+    est = collapse_spread(inp, decidable_only=False)
+    return Estimate(est.value, est.error, note=est.note + "; no point with a decidable error",
+                    dof=0.0)
+
+
+def collapse_spread(inp: Inputs, decidable_only: bool = True) -> Estimate:
     """Spread of the phi/phi_m collapse beyond the noise: mean over the points of the fitted
     cases (finite phi_m in the fits) of r^2 - s^2 (n - 1) / n, r = ln eta_r - ln (1 -
     phi/phi_m)^-2 with phi_m refitted in ln eta_r for this test, s = eta_r_err / eta_r and n
@@ -354,7 +368,9 @@ def collapse_excess(inp: Inputs) -> Estimate:
             continue
         v, e = select.values(rheo, str(case), "eta_r")
         dof = np.array([select.point_dof(rheo, str(case), p) for p in phis])
-        ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0) & (dof >= 1)
+        ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0)
+        if decidable_only:
+            ok &= dof >= 1
         if ok.sum() < 2:
             continue
         y, sd = np.log(v[ok]), e[ok] / v[ok]
@@ -393,25 +409,29 @@ def equal_to_mono(inp: Inputs, family: str, alpha: float) -> Estimate:
 PAPER_CLAIMS = (
     Claim("eta_r reduction from mono at the zeta minimum, delta=4, phi={phi:.2f}", "> 0.90",
           "no reduction", Criterion((0.90, 1.0), NO_REDUCTION),
-          partial(reduction_at_minimum, delta=4), "lowest bidisperse point of the curve"),
+          partial(reduction_at_minimum, delta=4), "lowest bidisperse point of the curve",
+          key="reduction_min_d4"),
     Claim("eta_r reduction from mono, normal_a0.20, phi={phi:.2f}", "~0.50", "no reduction",
           Criterion((0.50, 0.50), NO_REDUCTION, tol=0.10),
-          partial(reduction_of, family="normal", alpha=0.20), "1 - eta_r / eta_r(mono)"),
+          partial(reduction_of, family="normal", alpha=0.20), "1 - eta_r / eta_r(mono)",
+          key="reduction_normal_a0.20"),
     Claim("eta_r reduction from mono, lognormal_a0.30, phi={phi:.2f}", "~0.75", "no reduction",
           Criterion((0.75, 0.75), NO_REDUCTION, tol=0.10),
-          partial(reduction_of, family="lognormal", alpha=0.30), "1 - eta_r / eta_r(mono)"),
+          partial(reduction_of, family="lognormal", alpha=0.30), "1 - eta_r / eta_r(mono)",
+          key="reduction_lognormal_a0.30"),
     Claim("lognormal_a0.30 below normal_a0.20 (similar a_max/a_min), phi={phi:.2f}",
           "log-normal lower", "equal", Criterion((0.0, INF), NO_REDUCTION, size=0.25),
           partial(lower_than, low=("lognormal", 0.30), high=("normal", 0.20)),
           "(eta_normal - eta_lognormal) / eta_mono; size 0.25 from the paper's ~0.75 and "
-          "~0.50 reductions"),
+          "~0.50 reductions", key="lognormal_below_normal"),
     *(Claim(f"{fam}_a{a:.2f} eta_r within error of mono", "within error bars", _EQUAL_NULL,
-            EQUAL, partial(equal_to_mono, family=fam, alpha=a), _REL)
+            EQUAL, partial(equal_to_mono, family=fam, alpha=a), _REL,
+            key=f"equal_mono_{fam}_a{a:.2f}")
       for fam in ("normal", "lognormal") for a in (0.05, 0.10)),
     Claim("Maron-Pierce phi_m of the monodisperse suspension", "0.624",
           f"frictionless random close packing ({PHI_RCP:g})",
           Criterion((0.624, 0.624), ((PHI_RCP, INF),), tol=0.01),
-          partial(phi_m_of, family="mono"), "tolerance 0.01"),
+          partial(phi_m_of, family="mono"), "tolerance 0.01", key="phi_m_mono"),
 )
 
 
@@ -423,16 +443,18 @@ def delta_claims(deltas, zeta_phi_m: float = 0.65) -> list[Claim]:
         *(Claim(f"zeta at the eta_r minimum, delta={d:g}, phi={{phi:.2f}}", "0.65-0.70",
                 "minimum at zeta <= 0.5 (the paper's marked line) or none inside (0, 1)",
                 zmin, partial(zeta_of_minimum, delta=d),
-                "parabola vertex in ln eta_r, Monte-Carlo error; tolerance 0.05 = grid step")
+                "parabola vertex in ln eta_r, interval of redrawn vertices; tolerance 0.05",
+                key=f"zeta_min_d{d:g}")
           for d in deltas),
         Claim(f"minimum eta_r falls with delta ({ds}), phi={{phi:.2f}}",
               "more pronounced at higher delta", "no change with delta",
               Criterion((0.0, INF), NO_REDUCTION), partial(minimum_deepens, deltas=tuple(deltas)),
-              "weakest rise of the reduction at the minimum between successive delta; " + _OURS),
+              "weakest rise of the reduction at the minimum between successive delta; " + _OURS,
+              key="minimum_deepens"),
         Claim(f"phi_m rises with delta at zeta={zeta_phi_m:g}", "increases",
               "phi_m independent of delta", Criterion((0.0, INF), ((-INF, 0.0),)),
               partial(phi_m_rises, deltas=tuple(deltas), zeta=zeta_phi_m),
-              "weakest rise between successive delta; " + _OURS),
+              "weakest rise between successive delta; " + _OURS, key="phi_m_rises"),
     ]
 
 
@@ -447,12 +469,12 @@ def pair_claims(rheology: xr.Dataset) -> list[Claim]:
             if eq is not None:
                 out += [Claim(f"{poly} vs {eq}: {q} difference", "excellent agreement",
                               _EQUAL_NULL, EQUAL, partial(equal_to, a=poly, b=eq, quantity=q),
-                              _REL) for q in ("eta_r", "N2", "Pi")]
+                              _REL, key=f"equivalent_{poly}_{q}") for q in ("eta_r", "N2", "Pi")]
     for rep, base in select.repeats(rheology):
         n = int(float(rheology["n_particles"].sel(case=rep)))
         out.append(Claim(f"{rep} vs {base}: eta_r difference at N={n}",
                          "insensitive to N (2000 vs 1000)", _EQUAL_NULL, EQUAL,
-                         partial(equal_to, a=rep, b=base), _REL))
+                         partial(equal_to, a=rep, b=base), _REL, key=f"finite_size_{rep}"))
     return out
 
 
@@ -462,7 +484,7 @@ def collapse_claim(tolerance: float = 0.15) -> Claim:
                  "(1 - phi/phi_m)^-2", "largely collapsing",
                  f"no collapse (spread beyond noise > {tolerance:g} in ln eta_r)",
                  Criterion((-INF, tolerance**2), ((tolerance**2, INF),)), collapse_excess,
-                 "mean of residual^2 - error^2 over the fitted points; " + _OURS)
+                 "mean of residual^2 - error^2 over the fitted points; " + _OURS, key="collapse")
 
 
 def definitions(rheology: xr.Dataset, deltas=(2, 3, 4), collapse_tolerance: float = 0.15
@@ -481,6 +503,18 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2
     rows = [c.row(inputs) for c in claims]
     assert all(r["verdict"] in VERDICTS for r in rows)
     return rows
+
+
+def claim_row(rheo: xr.Dataset, fits: xr.Dataset, key: str, phi: float = 0.6,
+              deltas=(2, 3, 4), collapse_tolerance: float = 0.15) -> dict:
+    """The row of the claim ``key`` computed on ``rheo`` and ``fits`` (the runs of the groups
+    that decide it); UserError naming the keys there are if the data have no such claim."""
+    rows = claims_table(rheo, fits, phi, deltas, collapse_tolerance)
+    for r in rows:
+        if r["key"] == key:
+            return r
+    raise UserError(f"claim {key!r} cannot be formed from these runs; claims they give: "
+                    f"{', '.join(r['key'] for r in rows)}")
 
 
 def counts(verdicts) -> dict[str, int]:

@@ -125,12 +125,42 @@ def _claims_plan(args) -> int:
         if not sep or not files:
             raise UserError(f"--tier {spec!r}: write NAME=CONFIG[,CONFIG...]")
         tiers[name] = files.split(",")
-    measured = budget(_load_configs(args.measured))
+    config = _load_configs(args.measured)
+    measured = budget(config)
     budgets = {name: budget(_load_configs(files)) for name, files in tiers.items()}
     print(f"measured budget {measured:g} particle-strains per (case, phi); "
           + ", ".join(f"{n} {b:g} (x{b / measured:.3g})" for n, b in budgets.items()))
-    print(format_plan(plan(table, measured, budgets)))
+    cpu = claims_cpu(config, Path(args.runs), table) if args.runs else None
+    print(format_plan(plan(table, measured, budgets, cpu)))
     return 0
+
+
+def claims_cpu(config: dict, root: Path, table) -> dict[str, float]:
+    """{claim key: CPU seconds of its runs} from the run files under ``root`` (the
+    ``results`` folder of the measured tier): the runs of the groups naming a claim, and
+    under key "" every run of the tier. UserError if a run file lacks ``cpu_seconds``."""
+    import xarray as xr
+
+    from .campaign import claim_keys, claim_runs, expand_campaign
+
+    def seconds(jobs) -> float:
+        total = 0.0
+        for j in jobs:
+            path = root / Path(j.path).relative_to("results")
+            if not path.is_file():
+                raise UserError(f"run file {path} does not exist; --runs is the results folder "
+                                "of the tier that wrote the claims table")
+            with xr.open_dataset(path) as ds:
+                if "cpu_seconds" not in ds.attrs:
+                    raise UserError(f"{path} records no cpu_seconds (written by an older "
+                                    "version); rerun it or plan without --runs")
+                total += float(ds.attrs["cpu_seconds"])
+        return total
+
+    out = {"": seconds(expand_campaign(config))}
+    for key in claim_keys(config):
+        out[key] = seconds(claim_runs(config, key))
+    return out
 
 
 def register(subparsers) -> None:
@@ -176,4 +206,7 @@ def register(subparsers) -> None:
                         "config/config.yaml config/smoke.yaml")
     p.add_argument("--tier", action="append",
                    help="extra tier NAME=CONFIG[,CONFIG...] (default and paper are built in)")
+    p.add_argument("--runs", metavar="RESULTS",
+                   help="the results folder of the measured tier: adds the core-hours each "
+                        "claim needs, from its runs' own CPU seconds")
     p.set_defaults(func=_claims_plan)

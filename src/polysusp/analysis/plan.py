@@ -9,6 +9,12 @@ uncorrelated strain windows and seeds), so ``error_tier = error * sqrt(budget_me
 budget_tier)``. Systematic shifts (layering, finite-N bias, short transients) are not
 projected. A row is decidable by a tier when its projected error is at most
 ``needed_error``; ``factor = (error / needed_error)^2`` is the budget multiple it needs.
+
+CPU (``cpu_h``, core-hours): with the measured runs' own CPU seconds (run-file attribute
+``cpu_seconds``), a claim needs ``factor x`` the CPU of the runs behind it: those of the
+campaign groups that name it (group key ``claims``), else every run of the measured tier
+(an upper bound: a claim uses only some of them). Same assumption as above: more strain or
+seeds at the same N, errors ~ budget^-1/2.
 """
 
 from __future__ import annotations
@@ -28,16 +34,24 @@ def budget(config: dict) -> float:
         sim["seeds"])
 
 
-def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float]) -> pd.DataFrame:
+def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
+         cpu_seconds: dict[str, float] | None = None) -> pd.DataFrame:
     """Per claim: verdict, error, needed_error, budget factor, the projected error in each
     tier (column ``error_<tier>``) and the first tier (in the given order) whose projected
     error is at most the needed error (``decided_by``; '' if none; 'not run', 'no error' or
-    'in the null' where nothing can be projected)."""
+    'in the null' where nothing can be projected). With ``cpu_seconds`` ({claim key: CPU
+    seconds of the runs behind it}, key ``""`` for claims without their own runs) also
+    ``cpu_h``: the core-hours that decide it (module docstring)."""
     out = []
     for _, r in claims.iterrows():
         err, need = float(r["error"]), float(r["needed_error"])
+        factor = (err / need) ** 2 if need > 0 else math.nan
         row = {"claim": r["claim"], "verdict": r["verdict"], "error": err, "needed_error": need,
-               "factor": (err / need) ** 2 if need > 0 else math.nan}
+               "factor": factor}
+        if cpu_seconds is not None:
+            key = str(r.get("key", "") or "")
+            cpu = cpu_seconds.get(key, cpu_seconds.get("", math.nan))
+            row["cpu_h"] = max(factor, 1.0) * cpu / 3600.0 if math.isfinite(factor) else math.nan
         if r["verdict"] == "not run":
             decided = "not run"
         elif not math.isfinite(err):
@@ -59,11 +73,13 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float]) -> pd.D
 def format_plan(table: pd.DataFrame) -> str:
     """Plain-text table of :func:`plan` (one line per claim)."""
     tiers = [c for c in table.columns if c.startswith("error_")]
+    cpu = "cpu_h" in table.columns
     head = (f"{'verdict':<13}{'error':>9}{'needed':>9}{'factor':>9}"
-            + "".join(f"{c[6:]:>10}" for c in tiers) + "  decided by  claim")
+            + "".join(f"{c[6:]:>10}" for c in tiers) + (f"{'core-h':>9}" if cpu else "")
+            + "  decided by  claim")
     lines = [head]
     for _, r in table.iterrows():
-        cells = "".join(f"{r[c]:>10.2g}" for c in tiers)
+        cells = "".join(f"{r[c]:>10.2g}" for c in tiers) + (f"{r['cpu_h']:>9.3g}" if cpu else "")
         lines.append(f"{r['verdict']:<13}{r['error']:>9.2g}{r['needed_error']:>9.2g}"
                      f"{r['factor']:>9.2g}{cells}  {r['decided_by'] or 'none':<11} {r['claim']}")
     return "\n".join(lines)

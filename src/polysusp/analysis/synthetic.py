@@ -430,6 +430,7 @@ def claims():
 
     return pd.DataFrame(
         {
+            "key": ["zeta_min_d2", "phi_m_mono", "reduction_normal_a0.20", "phi_m_rises"],
             "claim": ["zeta_min for delta = 2 at phi = 0.6", "phi_m of monodisperse",
                       "eta_r reduction from mono", "phi_m rises with delta"],
             "paper_value": ["0.65-0.70", "0.624", "~0.50", "increases"],

@@ -24,7 +24,7 @@ from .estimates import estimate
 from .reader import particles
 
 COLUMNS = ("case", "predicted", "predicted_err", "simulated", "simulated_err", "z")
-EXTRA = ("alpha", "skewness", "delta", "zeta", "phi_m_desmond_weeks", "phi_m_friction_scaled",
+EXTRA = ("simulated_dof", "alpha", "skewness", "delta", "zeta", "phi_m_desmond_weeks", "phi_m_friction_scaled",
          "status")
 
 
@@ -54,7 +54,8 @@ def predict_cases(fits: xr.Dataset, map_ds: xr.Dataset, radii: dict) -> pd.DataF
             i = fit_cases.index(case)
             pm, pe = float(fits["phi_m"].values[i]), float(fits["phi_m_err"].values[i])
             if np.isfinite(pm) and np.isfinite(pe):
-                row.update(simulated=pm, simulated_err=pe)
+                dof = float(fits["phi_m_dof"].values[i]) if "phi_m_dof" in fits else math.inf
+                row.update(simulated=pm, simulated_err=pe, simulated_dof=dof)
         if not np.isfinite(row["simulated"]):
             status.append("no simulated fit (fewer phi than fit_min_points)")
         if np.isfinite(row["predicted"]) and np.isfinite(row["simulated"]):
@@ -91,24 +92,30 @@ PHI_M_USEFUL = 0.01
 def predicted_claims(df: pd.DataFrame) -> list:
     """One claims-table entry per polydisperse case of ``df`` (:func:`predict_cases`): the
     paper's "phi_m follows from the size distribution" as predicted - simulated phi_m, with
-    three-valued verdicts (polysusp.analysis.verdict): reproduced when the 2-sigma interval
+    three-valued verdicts (polysusp.analysis.verdict): reproduced when the interval (Student
+    t with the fit's degrees of freedom ``simulated_dof``; the map's error counted as normal)
     holds 0 and stays inside +-:data:`PHI_M_USEFUL`, contradicted when it excludes 0."""
     from ..analysis.claims import Claim, Estimate
     from ..analysis.verdict import INF, Criterion
+    from ..stats import welch_dof
 
     test = Criterion(paper=(0.0, 0.0), null=((-INF, -PHI_M_USEFUL), (PHI_M_USEFUL, INF)))
     claims = []
     for r in df.itertuples(index=False):
         d = float(r.predicted) - float(r.simulated)
         err = math.hypot(float(r.predicted_err), float(r.simulated_err))
-        est = Estimate(d if math.isfinite(d) else math.nan, err if math.isfinite(err) else math.nan)
+        sdof = float(getattr(r, "simulated_dof", INF))
+        dof = welch_dof([float(r.predicted_err), float(r.simulated_err)],
+                        [INF, sdof if math.isfinite(sdof) or sdof == INF else 0.0])
+        est = Estimate(d if math.isfinite(d) else math.nan, err if math.isfinite(err) else math.nan,
+                       dof=dof)
         claims.append(Claim(
             claim=PREDICTION_CLAIM.format(case=r.case),
             paper_value="phi_m of the equivalent bidisperse system",
             null=f"prediction off by {PHI_M_USEFUL:g} or more",
             test=test, compute=lambda inp, est=est: est,
             how="predicted (map of bidisperse Maron-Pierce fits at the equivalent delta, zeta) "
-                "minus the case's own fit"))
+                "minus the case's own fit", key=f"predicted_phi_m_{r.case}"))
     return claims
 
 

@@ -5,8 +5,15 @@ atomically (temporary name in the same directory, fsync, ``os.replace``), so a p
 never taken for a finished one. Units: stresses in eta0 gammadot; per-particle stresslets
 ``6 pi S`` in eta0 gammadot a_ref^3; lengths in a_ref (the number-mean radius, or the radii as
 given in an initial-configuration file). Every variable has CF-style ``units`` and
-``long_name``. No wall-clock times or host names are stored, so the same inputs give the same
-bytes.
+``long_name``.
+
+What is reproducible: no dates or host names are stored, and everything except the attributes
+of :data:`TIMING_ATTRS` (what the run cost: ``cpu_seconds``, ``wall_seconds``, ``n_attempts``,
+set by :func:`polysusp.sim.run.run_simulation`) is a function of the inputs and the code
+(``polysusp_version``, ``git_commit``), so two runs of the same inputs, and a resumed run and
+an uninterrupted one, give the same file once those attributes are removed
+(:func:`without_timing`, what tests and any code comparing run files use); with them the bytes
+differ from run to run.
 """
 
 from __future__ import annotations
@@ -44,6 +51,10 @@ SERIES = {
     "n_steps": ("1", "time steps taken since the start of the run"),
     "kn": ("6 pi eta0 a_ref gammadot", "normal spring constant in force at the sample"),
 }
+
+#: run-file attributes (and rheology.nc variables of the same names, per run) that record what a
+#: run cost rather than what it computed; they differ between two runs of the same inputs
+TIMING_ATTRS = ("cpu_seconds", "wall_seconds", "n_attempts")
 
 #: stresslet components stored per particle (symmetric tensor)
 COMPONENTS = ("xx", "xy", "xz", "yy", "yz", "zz")
@@ -132,6 +143,15 @@ def build_run_dataset(*, strain, series: dict, radius, stress_hyd, stress_con, n
             "polysusp_version": __version__, "git_commit": git_commit()}
     ds.attrs = {k: attr_value(v) for k, v in {**base, **attrs}.items()}
     return ds
+
+
+def without_timing(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` without the attributes and variables named in :data:`TIMING_ATTRS` (a new
+    Dataset; ``ds`` is unchanged): what must be identical between two runs of the same inputs,
+    resumed or not, and between datasets aggregated from them."""
+    out = ds.drop_vars([name for name in TIMING_ATTRS if name in ds.variables])
+    out.attrs = {k: v for k, v in ds.attrs.items() if k not in TIMING_ATTRS}
+    return out
 
 
 def write_run_file(ds: xr.Dataset, path) -> Path:

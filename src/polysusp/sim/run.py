@@ -30,8 +30,23 @@ the finished run file (netCDF, layout in docs/design.md "Run file", see :mod:`.o
   engine state, the sample accumulators and counters. The driver draws no random numbers
   (the random initial configuration is regenerated from the seed only when starting afresh).
   ``resume=True`` continues from a valid checkpoint (none, a corrupt one or one written for
-  other inputs: start afresh, with a warning for the latter two), and the run file then equals that of an uninterrupted run bit for bit, provided the
-  engine's ``from_state`` restores its state exactly.
+  other inputs: start afresh, with a warning for the latter two), and the run file then equals
+  that of an uninterrupted run bit for bit except the timing attributes below
+  (:data:`.output.TIMING_ATTRS`, :func:`.output.without_timing`), provided the engine's
+  ``from_state`` restores its state exactly.
+* The run file records what the run cost (attributes, :func:`process_seconds`):
+  ``cpu_seconds``, the CPU time (``time.process_time()``: user + system of all the process's
+  threads) of the process when the run file is built, so the interpreter's start-up and
+  imports (about 2 CPU s) and the numba compilation are included, the writing of the file and
+  the process's exit (about 0.5 CPU s) are not (the run is meant to be the
+  only work of its process, ``polysusp simulate``; called within a longer process, e.g. a
+  notebook or a test, it also counts what that process did before); ``wall_seconds``, the
+  wall time since the process started (Linux: its start time in ``/proc/self/stat``, else
+  since this module was imported); and ``n_attempts``, the number of processes whose work the
+  file contains (1 + the resumes from a checkpoint). A resumed run adds the CPU and wall
+  seconds stored in its checkpoint (those of the earlier attempts up to that checkpoint), so
+  the CPU an attempt spent after its last checkpoint, and the time between attempts, are not
+  counted; a checkpoint written before these were recorded makes them NaN (unknown).
 * A :class:`~polysusp.errors.SimulationError` (NaN, runaway overlap, solver failure) ends the
   run: no run file is written and the last checkpoint is kept. After a successful run the
   checkpoint is removed, unless ``keep_checkpoint`` (the workflow's choice): then a final one
@@ -46,6 +61,7 @@ import dataclasses
 import functools
 import hashlib
 import math
+import os
 import signal
 import sys
 import tempfile
@@ -75,6 +91,52 @@ SAMPLE_FIELDS = [name for name in SERIES if name not in ("dt", "n_steps", "kn", 
 
 #: strain of averaged samples between two checks of a precision target [strain]
 CHECK_STRAIN = 0.5
+
+#: monotonic clock at this module's import: the process start where /proc is not available
+_IMPORTED = time.monotonic()
+
+
+def _wall_since_start() -> float:
+    """Wall seconds since this process started: on Linux its start time (field 22 of
+    ``/proc/self/stat``, clock ticks after boot) against ``CLOCK_BOOTTIME`` (the same clock,
+    0.01 s resolution); elsewhere, or if that is unreadable or earlier than the import of this
+    module, the time since that import."""
+    since_import = time.monotonic() - _IMPORTED
+    try:
+        with open("/proc/self/stat", "rb") as fh:
+            stat = fh.read()
+        fields = stat[stat.rindex(b")") + 2:].split()  # fields from 3 (state) on
+        started = int(fields[19]) / os.sysconf("SC_CLK_TCK")
+        wall = time.clock_gettime(time.CLOCK_BOOTTIME) - started
+    except (OSError, ValueError, IndexError, AttributeError):
+        return since_import
+    return wall if math.isfinite(wall) and wall >= since_import - 0.05 else since_import
+
+
+def process_seconds() -> tuple[float, float]:
+    """(CPU, wall) seconds of this process so far: ``time.process_time()`` (start-up and
+    imports included) and :func:`_wall_since_start`."""
+    return time.process_time(), _wall_since_start()
+
+
+def _prior_timing(payload: dict | None) -> dict:
+    """CPU and wall seconds and attempts of the earlier attempts a checkpoint holds (zeros
+    when starting afresh; NaN seconds for a checkpoint written before they were recorded)."""
+    if payload is None:
+        return {"cpu_seconds": 0.0, "wall_seconds": 0.0, "n_attempts": 0}
+    t = payload.get("timing")
+    if not isinstance(t, dict):
+        return {"cpu_seconds": math.nan, "wall_seconds": math.nan, "n_attempts": 1}
+    return {"cpu_seconds": float(t["cpu_seconds"]), "wall_seconds": float(t["wall_seconds"]),
+            "n_attempts": int(t["n_attempts"])}
+
+
+def _timing(prior: dict) -> dict:
+    """The timing attributes now: ``prior`` (:func:`_prior_timing`) plus this process."""
+    cpu, wall = process_seconds()
+    return {"cpu_seconds": prior["cpu_seconds"] + cpu,
+            "wall_seconds": prior["wall_seconds"] + wall,
+            "n_attempts": prior["n_attempts"] + 1}
 
 
 @dataclass(frozen=True, eq=False)
@@ -430,10 +492,12 @@ class _TermFlag:
         return False
 
 
-def _ckpt_payload(spec: RunSpec, engine: SimEngine, acc: _Accumulators) -> dict:
+def _ckpt_payload(spec: RunSpec, engine: SimEngine, acc: _Accumulators, timing: dict) -> dict:
+    """Checkpoint contents; ``timing``: :func:`_timing` at the moment it is written (restored
+    by :func:`_prior_timing`, not part of the fingerprint)."""
     springs = {"kn": float(engine.params.kn), "kt": float(engine.params.kt)}
     return {"fingerprint": spec.fingerprint(), "engine": engine.get_state(),
-            "acc": acc.get_state(), "springs": springs}
+            "acc": acc.get_state(), "springs": springs, "timing": dict(timing)}
 
 
 def _resume_params(spec: RunSpec, payload: dict):
@@ -497,6 +561,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                       f"(options or radii changed); the run starts from the beginning",
                       CheckpointWarning, stacklevel=2)
         payload = None
+    prior = _prior_timing(payload)
     if payload is not None:
         engine = engine_cls.from_state(payload["engine"], _resume_params(spec, payload),
                                        threads=threads)
@@ -543,7 +608,7 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
                                int(engine.n_steps))
                 now = time.monotonic()
                 if term.set or now - last_ckpt >= spec.checkpoint_every:
-                    write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
+                    write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc, _timing(prior)))
                     last_ckpt = now
                     if term.set:
                         print(f"simulate: SIGTERM at strain {engine.strain:.6g}; checkpoint "
@@ -567,9 +632,10 @@ def run_simulation(spec: RunSpec, out_path, checkpoint_path=None, resume: bool =
               f"freedom), target {spec.target_error:g}", file=stream, flush=True)
     if spec.write_config:
         _write_final_config(spec, engine, spec.write_config)
-    ds = _dataset(spec, engine, acc, err)
+    timing = _timing(prior)
+    ds = _dataset(spec, engine, acc, err, timing)
     if keep_checkpoint and (payload is None or steps > 0):  # else the one on disk is final
-        write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc))
+        write_checkpoint(ckpt, _ckpt_payload(spec, engine, acc, timing))
     write_run_file(ds, out_path)
     if ckpt.exists() and not keep_checkpoint:
         ckpt.unlink()
@@ -591,7 +657,8 @@ def _truncated(spec: RunSpec, acc: _Accumulators, engine: SimEngine):
 
 
 def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators,
-             eta_r_error: tuple[float, float]):
+             eta_r_error: tuple[float, float], timing: dict):
+    """The run Dataset; ``timing``: the attributes of :func:`_timing` (module docstring)."""
     n_avg = max(acc.n_avg, 1)
     s_hyd = tensor_components(acc.s_hyd * (SIX_PI / n_avg))
     s_con = tensor_components(acc.s_con * (SIX_PI / n_avg))
@@ -607,7 +674,10 @@ def _dataset(spec: RunSpec, engine: SimEngine, acc: _Accumulators,
                   "run_strain": spec.nominal_strain(acc.k_next - 1),
                   "stop_reason": acc.stop_reason or "strain",
                   "eta_r_rel_error": eta_r_error[0], "eta_r_error_dof": eta_r_error[1],
-                  "error_method": ERROR_METHOD})
+                  "error_method": ERROR_METHOD,
+                  "cpu_seconds": float(timing["cpu_seconds"]),
+                  "wall_seconds": float(timing["wall_seconds"]),
+                  "n_attempts": int(timing["n_attempts"])})
     strain, series, snap_x, snap_strain = _truncated(spec, acc, engine)
     return build_run_dataset(
         strain=strain, series=series, radius=spec.a, stress_hyd=s_hyd, stress_con=s_con,
