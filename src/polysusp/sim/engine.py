@@ -34,7 +34,7 @@ from .threads import use_threads
 SIX_PI = 6.0 * math.pi
 #: ModelParams.springs -> the fraction of the step bound over which the sticking springs are
 #: implicit (the h_spring of resistance.assemble): 0 explicit (LF_DEM), 1 at the end of the
-#: step, 1/2 at its middle (issue 11, docs/simulator.md "Dense runs")
+#: step, 1/2 at its middle (docs/simulator.md "Dense runs")
 IMPLICIT_FRACTION = {"explicit": 0.0, "implicit": 1.0, "midpoint": 0.5}
 
 

@@ -15,7 +15,7 @@ LUBRICATION_MODELS = ("tangential", "normal")
 ROT_STRESSLETS = ("lfdem", "jeffrey")
 SOLVERS = ("pcg", "dilu", "direct")
 SPRINGS = ("explicit", "implicit", "midpoint")
-#: LF_DEM's scheme, the engine's defaults up to 8325d2a (before issue 11): explicit springs at
+#: LF_DEM's scheme, the engine's defaults up to 8325d2a: explicit springs at
 #: LF_DEM's step bound, tight solves, no warm-start reduction; ``ModelParams(**LFDEM_SCHEME)``
 LFDEM_SCHEME = {"springs": "explicit", "disp_max": 1.0e-3, "solver_tol": 1.0e-6,
                 "solver_reduction": 1.0}
@@ -39,12 +39,12 @@ class ModelParams:
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
     solver: "pcg" (block-Jacobi preconditioned CG in numba), "dilu" (CG preconditioned by a
         block D-ILU factorisation, serial: a third to a half of the iterations, but dearer
-        per iteration; it pays only with implicit springs, issue 11) or "direct" (sparse LU).
+        per iteration; it pays only with implicit springs) or "direct" (sparse LU).
     springs: "implicit" (default): the springs of sticking contacts linearly implicit (kt
         abar times the step bound enters R_FU in both stages of the predictor-corrector),
         stable and converged at disp_max 2e-3; "explicit": LF_DEM's scheme, stable only for
         dt below ~2 R_t / (kt abar), which disp_max 1e-3 keeps; "midpoint": implicit over half
-        the step bound. Matched runs: docs/simulator.md, "Dense runs" (issue 11).
+        the step bound. Matched runs: docs/simulator.md, "Dense runs".
     solver_tol: relative residual of the CG solves in the time steps (1e-3: at phi = 0.6 the
         trajectory of 1e-6 to three or four digits over 0.4 strain, at a third of the
         iterations; docs/simulator.md).

@@ -329,7 +329,7 @@ def solve_direct(D, C, pi, pj, active, n_active, b) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------------------
-# D-ILU preconditioned CG with the Eisenstat trick (issue 11).
+# D-ILU preconditioned CG with the Eisenstat trick.
 #
 # A = L + D_A + L^T (block lower part L from the pairs), F = Dt + L with the D-ILU pivots
 # Dt_j = A_jj - sum_{i<j, i~j} A_ji Dt_i^-1 A_ij (no fill), M = F Dt^-1 F^T. CG runs on

@@ -1,4 +1,4 @@
-"""Contact stiffness for production runs (issue 3, docs/model.md §4.8).
+"""Contact stiffness for production runs (docs/model.md §4.8).
 
 The model stands for nearly rigid particles: results must not depend on kn. Overlaps scale
 as delta/abar ~ f/(kn abar^2) with contact forces f ~ sigma abar^2, so at fixed target
