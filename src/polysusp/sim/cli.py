@@ -11,13 +11,13 @@ Writes the run file ``-o FILE.nc`` (see :mod:`polysusp.sim.run`). Exit 2 on bad 
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import UserError
+from ..psd.moments import solid_volume
 from . import spec as spec_rules
 from .params import LUBRICATION_MODELS, ROT_STRESSLETS, SOLVERS, SPRINGS, ModelParams
 from .run import RunSpec
@@ -175,7 +175,7 @@ def _init_config(args):
     from . import io as sim_io
     conf = sim_io.read_lfdem_config(path)
     x, a, box = conf["x"], conf["a"], conf["box"]
-    phi = float(np.sum(4.0 / 3.0 * math.pi * np.asarray(a) ** 3) / np.prod(box))
+    phi = float(solid_volume(np.asarray(a, dtype=float)) / np.prod(box))
     ignored = [o for o, g in (("--radii", args.radii), ("--bidisperse", args.bidisperse),
                               ("--mono", args.mono or None), ("--n", args.n),
                               ("--phi", args.phi)) if g is not None]
