@@ -137,8 +137,9 @@ def _claims_plan(args) -> int:
 
 def claims_cpu(config: dict, root: Path, table) -> dict[str, float]:
     """{claim key: CPU seconds of its runs} from the run files under ``root`` (the
-    ``results`` folder of the measured tier): the runs of the groups naming a claim, and
-    under key "" every run of the tier. UserError if a run file lacks ``cpu_seconds``."""
+    ``results`` folder of the measured tier) for the claims of ``table``: the runs of the
+    groups naming a claim, and under key "" (only if a claim has no groups of its own) every
+    run of the tier. UserError if a run file is missing or lacks ``cpu_seconds``."""
     import xarray as xr
 
     from .campaign import claim_keys, claim_runs, expand_campaign
@@ -157,9 +158,11 @@ def claims_cpu(config: dict, root: Path, table) -> dict[str, float]:
                 total += float(ds.attrs["cpu_seconds"])
         return total
 
-    out = {"": seconds(expand_campaign(config))}
-    for key in claim_keys(config):
-        out[key] = seconds(claim_runs(config, key))
+    named = set(claim_keys(config))
+    keys = [str(k) for k in table["key"]] if "key" in table.columns else []
+    out = {k: seconds(claim_runs(config, k)) for k in dict.fromkeys(keys) if k in named}
+    if len(out) < len(keys) or not keys:
+        out[""] = seconds(expand_campaign(config))
     return out
 
 
