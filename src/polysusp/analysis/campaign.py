@@ -205,11 +205,9 @@ def expand_campaign(config: dict) -> list[Job]:
     a config mistake (UserError); with identical settings it is simulated once.
     """
     sim = simulation_settings(config)
-    groups = (config.get("campaign") or {}).get("groups") or []
+    groups = _groups(config)
     if not groups:
         raise UserError("config has no campaign.groups; name at least one group of cases")
-    if isinstance(groups, dict):  # mapping name -> group is accepted too
-        groups = [{"name": k, **v} for k, v in groups.items()]
     default_n = int(sim["n_particles"])
     jobs: dict[tuple, Job] = {}
     for k, group in enumerate(groups):
@@ -257,6 +255,7 @@ def expand_campaign(config: dict) -> list[Job]:
 
 
 def _groups(config: dict) -> list[dict]:
+    """The campaign's groups as a list (a mapping name -> group is accepted too)."""
     groups = (config.get("campaign") or {}).get("groups") or []
     if isinstance(groups, dict):
         groups = [{"name": k, **v} for k, v in groups.items()]
@@ -268,13 +267,14 @@ def claim_keys(config: dict) -> list[str]:
     return list(dict.fromkeys(k for g in _groups(config) for k in g.get("claims") or []))
 
 
-def claim_runs(config: dict, key: str) -> list[Job]:
-    """The jobs of the groups that name claim ``key``; UserError if none does."""
+def claim_runs(config: dict, key: str, index: dict | None = None) -> list[Job]:
+    """The jobs of the groups that name claim ``key`` (as in the whole campaign, whose
+    :func:`job_index` may be given); UserError if no group names it."""
     groups = [g for g in _groups(config) if key in (g.get("claims") or [])]
     if not groups:
         raise UserError(f"no campaign group names the claim {key!r} (group key claims); "
                         f"claims named: {', '.join(claim_keys(config)) or 'none'}")
-    index = job_index(expand_campaign(config))
+    index = job_index(expand_campaign(config)) if index is None else index
     keys = {(j.case, j.phi_str, j.seed) for g in groups for j in
             expand_campaign({**config, "campaign": {**config["campaign"], "groups": [g]}})}
     return [index[k] for k in sorted(keys)]
@@ -481,7 +481,7 @@ class CampaignRules:
 
     def claim_files(self, wildcards) -> list[str]:
         """Input function of rule claim_row: run files of the claim ``wildcards.key``."""
-        return [j.path for j in claim_runs(self.config, wildcards.key)]
+        return [j.path for j in claim_runs(self.config, wildcards.key, self.index)]
 
     def dataset_files(self, dataset: str):
         """Input function: run files of one dataset; UserError (only when asked) if none."""

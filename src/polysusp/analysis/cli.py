@@ -110,7 +110,7 @@ TIERS = {"default": ["config/config.yaml"],
 def _claims_plan(args) -> int:
     import pandas as pd
 
-    from .plan import budget, format_plan, plan
+    from .plan import budget, claims_cpu, format_plan, plan
 
     if not Path(args.claims).is_file():
         raise UserError(f"claims table {args.claims} does not exist; build it with "
@@ -133,37 +133,6 @@ def _claims_plan(args) -> int:
     cpu = claims_cpu(config, Path(args.runs), table) if args.runs else None
     print(format_plan(plan(table, measured, budgets, cpu)))
     return 0
-
-
-def claims_cpu(config: dict, root: Path, table) -> dict[str, float]:
-    """{claim key: CPU seconds of its runs} from the run files under ``root`` (the
-    ``results`` folder of the measured tier) for the claims of ``table``: the runs of the
-    groups naming a claim, and under key "" (only if a claim has no groups of its own) every
-    run of the tier. UserError if a run file is missing or lacks ``cpu_seconds``."""
-    import xarray as xr
-
-    from .campaign import claim_keys, claim_runs, expand_campaign
-
-    def seconds(jobs) -> float:
-        total = 0.0
-        for j in jobs:
-            path = root / Path(j.path).relative_to("results")
-            if not path.is_file():
-                raise UserError(f"run file {path} does not exist; --runs is the results folder "
-                                "of the tier that wrote the claims table")
-            with xr.open_dataset(path) as ds:
-                if "cpu_seconds" not in ds.attrs:
-                    raise UserError(f"{path} records no cpu_seconds (written by an older "
-                                    "version); rerun it or plan without --runs")
-                total += float(ds.attrs["cpu_seconds"])
-        return total
-
-    named = set(claim_keys(config))
-    keys = [str(k) for k in table["key"]] if "key" in table.columns else []
-    out = {k: seconds(claim_runs(config, k)) for k in dict.fromkeys(keys) if k in named}
-    if len(out) < len(keys) or not keys:
-        out[""] = seconds(expand_campaign(config))
-    return out
 
 
 def register(subparsers) -> None:

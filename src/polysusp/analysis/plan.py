@@ -20,10 +20,12 @@ seeds at the same N, errors ~ budget^-1/2.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pandas as pd
 
-from .campaign import simulation_settings
+from ..errors import UserError
+from .campaign import claim_keys, claim_runs, expand_campaign, job_index, simulation_settings
 
 
 def budget(config: dict) -> float:
@@ -83,3 +85,34 @@ def format_plan(table: pd.DataFrame) -> str:
         lines.append(f"{r['verdict']:<13}{r['error']:>9.2g}{r['needed_error']:>9.2g}"
                      f"{r['factor']:>9.2g}{cells}  {r['decided_by'] or 'none':<11} {r['claim']}")
     return "\n".join(lines)
+
+
+def claims_cpu(config: dict, root: Path, table: pd.DataFrame) -> dict[str, float]:
+    """{claim key: CPU seconds of its runs} from the run files under ``root`` (the
+    ``results`` folder of the measured tier) for the claims of ``table``: the runs of the
+    groups naming a claim, and under key "" (only if a claim has no groups of its own) every
+    run of the tier. UserError if a run file is missing or lacks ``cpu_seconds``."""
+    import xarray as xr
+
+    def seconds(jobs) -> float:
+        total = 0.0
+        for j in jobs:
+            path = root / Path(j.path).relative_to("results")
+            if not path.is_file():
+                raise UserError(f"run file {path} does not exist; --runs is the results folder "
+                                "of the tier that wrote the claims table")
+            with xr.open_dataset(path) as ds:
+                if "cpu_seconds" not in ds.attrs:
+                    raise UserError(f"{path} records no cpu_seconds (written by an older "
+                                    "version); rerun it or plan without --runs")
+                total += float(ds.attrs["cpu_seconds"])
+        return total
+
+    named = set(claim_keys(config))
+    keys = [str(k) for k in table["key"]] if "key" in table.columns else []
+    jobs = expand_campaign(config)
+    index = job_index(jobs)
+    out = {k: seconds(claim_runs(config, k, index)) for k in dict.fromkeys(keys) if k in named}
+    if len(out) < len(keys) or not keys:
+        out[""] = seconds(jobs)
+    return out

@@ -54,17 +54,23 @@ def values(ds: xr.Dataset, case: str, quantity: str, phi=None) -> tuple:
     return np.where(m, v, np.nan), np.where(m, e, np.nan)
 
 
+def _grid_phi(ds: xr.Dataset, case: str | None, phi: float) -> float | None:
+    """The dataset's phi within 1e-6 of ``phi`` if ``case`` is in it, else None."""
+    if case is None or case not in ds["case"].values:
+        return None
+    phis = np.asarray(ds["phi"].values, dtype=float)
+    j = np.flatnonzero(np.isclose(phis, phi, rtol=0, atol=_ATOL))
+    return float(phis[j[0]]) if j.size else None
+
+
 def point(ds: xr.Dataset, case: str | None, phi: float, quantity: str = "eta_r"
           ) -> tuple[float, float]:
     """(value, standard error) of one case at one phi; (nan, nan) if the case is None or
     absent, or phi is not on the grid (within 1e-6), or the point was not simulated."""
-    if case is None or case not in ds["case"].values:
+    p = _grid_phi(ds, case, phi)
+    if p is None:
         return math.nan, math.nan
-    phis = np.asarray(ds["phi"].values, dtype=float)
-    j = np.flatnonzero(np.isclose(phis, phi, rtol=0, atol=_ATOL))
-    if j.size == 0:
-        return math.nan, math.nan
-    v, e = values(ds, case, quantity, float(phis[j[0]]))
+    v, e = values(ds, case, quantity, p)
     return float(v), float(e)
 
 
@@ -75,13 +81,10 @@ def point_dof(ds: xr.Dataset, case: str | None, phi: float, quantity: str = "eta
     base = quantity.removesuffix("_hyd").removesuffix("_con")
     if f"{base}_dof" not in ds.variables:
         return math.inf
-    if case is None or case not in ds["case"].values:
+    p = _grid_phi(ds, case, phi)
+    if p is None or not simulated(ds, case, p):
         return 0.0
-    phis = np.asarray(ds["phi"].values, dtype=float)
-    j = np.flatnonzero(np.isclose(phis, phi, rtol=0, atol=_ATOL))
-    if j.size == 0 or not simulated(ds, case, float(phis[j[0]])):
-        return 0.0
-    return float(ds[f"{base}_dof"].sel(case=case, phi=float(phis[j[0]])).values)
+    return float(ds[f"{base}_dof"].sel(case=case, phi=p).values)
 
 
 def cases(ds: xr.Dataset, family: str, repeats: bool = False, **coords) -> list[str]:

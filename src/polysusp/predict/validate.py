@@ -106,7 +106,7 @@ def predicted_claims(df: pd.DataFrame) -> list:
         err = math.hypot(float(r.predicted_err), float(r.simulated_err))
         sdof = float(getattr(r, "simulated_dof", INF))
         dof = welch_dof([float(r.predicted_err), float(r.simulated_err)],
-                        [INF, sdof if math.isfinite(sdof) or sdof == INF else 0.0])
+                        [INF, 0.0 if math.isnan(sdof) else sdof])
         est = Estimate(d if math.isfinite(d) else math.nan, err if math.isfinite(err) else math.nan,
                        dof=dof)
         claims.append(Claim(
