@@ -34,6 +34,7 @@ A case is ``<case name>_<phi>`` with the case grammar of :mod:`polysusp.case`.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -144,7 +145,7 @@ def since_split(runs: list[dict], arm: str, q: str) -> list[tuple[float, float, 
     ref = np.mean([abs(p["defaults"][q]) for r in runs for p in r["pairs"]])
     j = 1 + FIELDS.index(q)
     out = []
-    for lo, hi in zip(SINCE_BINS[:-1], SINCE_BINS[1:]):
+    for lo, hi in itertools.pairwise(SINCE_BINS):
         d = []
         for r in runs:
             for p in r["pairs"]:
@@ -210,7 +211,10 @@ def main():
     ap.add_argument("--from-json", nargs="+")
     args = ap.parse_args()
     if args.from_json:
-        runs = [r for path in args.from_json for r in json.load(open(path))]
+        runs = []
+        for path in args.from_json:
+            with open(path) as f:
+                runs += json.load(f)
         report(runs)
         return
     tasks = [{"case": case, "seed": int(seed), "n": args.n, "pairs": args.pairs,
