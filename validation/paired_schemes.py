@@ -67,18 +67,14 @@ def arm_params(arm: str, tuned: ModelParams) -> ModelParams:
 
 
 def window_means(eng: Engine, window: float) -> tuple[dict, float]:
-    """Advance ``eng`` by ``window`` strain; means of FIELDS over the whole window, its first
-    and its second half (keys q, q_h1, q_h2), the mean max overlap, and the CPU seconds."""
+    """Advance ``eng`` by ``window`` strain; the window's mean of each of FIELDS, its series
+    (rows strain since the split, *FIELDS; the shared state itself left out), the mean max
+    overlap, and the CPU seconds."""
     t0, s0 = time.process_time(), eng.strain
     rows = sampled_run(eng, s0 + window, FIELDS + ("max_overlap",), SAMPLE)
     cpu = time.process_time() - t0
     s, v = rows[1:, 0] - s0, rows[1:, 1:]  # row 0 is the shared state itself
-    half = s <= 0.5 * window + 1e-9
-    out = {}
-    for j, q in enumerate(FIELDS):
-        out[q] = float(v[:, j].mean())
-        out[q + "_h1"] = float(v[half, j].mean())
-        out[q + "_h2"] = float(v[~half, j].mean())
+    out = {q: float(v[:, j].mean()) for j, q in enumerate(FIELDS)}
     out["max_overlap"] = float(v[:, -1].mean())
     out["series"] = [[round(float(x), 4), *map(float, row)] for x, row in zip(s, v[:, :-1])]
     return out, cpu
@@ -122,45 +118,32 @@ def mother(task: dict) -> dict:
     return out
 
 
-def paired(runs: list[dict], arm: str, q: str, suffix: str = "") -> tuple[float, float, int]:
-    """Mean of (arm - defaults) over all pairs relative to the defaults' mean of q [%], its
-    standard error [%] and the number of pairs."""
-    d = np.array([p[arm][q + suffix] - p["defaults"][q + suffix]
-                  for r in runs for p in r["pairs"]])
-    ref = np.mean([abs(p["defaults"][q]) for r in runs for p in r["pairs"]])
-    n = len(d)
-    err = d.std(ddof=1) / np.sqrt(n) if n > 1 else np.nan
-    return 100 * d.mean() / ref, 100 * err / ref, n
-
-
 #: strain since the split [strain]: bins of the time-resolved paired difference
 SINCE_BINS = (0.0, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
 
 
-def since_split(runs: list[dict], arm: str, q: str) -> list[tuple[float, float, float, int]]:
-    """The paired difference of q (arm - defaults, % of the defaults' mean) binned by the
-    strain since the split (:data:`SINCE_BINS`): (bin end, mean, standard error, pairs). Both
-    arms start from one state, so a bias of the scheme shows as a difference that grows from
-    0; the bins before the paths decorrelate resolve it far better than whole windows."""
+def paired(runs: list[dict], arm: str, q: str, lo: float, hi: float) -> tuple[float, float, int]:
+    """Mean over all pairs of (arm - defaults) in q over strain (lo, hi] since the split, in %
+    of the defaults' window mean of q; its standard error [%] and the number of pairs (nan, nan,
+    0 if no pair has samples there). Both arms start from one state, so a bias of the scheme
+    shows as a difference that grows from 0; bins before the paths part resolve it far better
+    than whole windows."""
     ref = np.mean([abs(p["defaults"][q]) for r in runs for p in r["pairs"]])
     j = 1 + FIELDS.index(q)
-    out = []
-    for lo, hi in itertools.pairwise(SINCE_BINS):
-        d = []
-        for r in runs:
-            for p in r["pairs"]:
-                a, b = np.array(p[arm]["series"]), np.array(p["defaults"]["series"])
-                m = min(len(a), len(b))
-                a, b = a[:m], b[:m]
-                keep = (b[:, 0] > lo + 1e-9) & (b[:, 0] <= hi + 1e-9)
-                if keep.any():
-                    d.append((a[keep, j] - b[keep, j]).mean())
-        if not d:
-            continue
-        d = np.array(d)
-        err = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else np.nan
-        out.append((hi, 100 * d.mean() / ref, 100 * err / ref, len(d)))
-    return out
+    d = []
+    for r in runs:
+        for p in r["pairs"]:
+            a, b = np.array(p[arm]["series"]), np.array(p["defaults"]["series"])
+            m = min(len(a), len(b))
+            a, b = a[:m], b[:m]
+            keep = (b[:, 0] > lo + 1e-9) & (b[:, 0] <= hi + 1e-9)
+            if keep.any():
+                d.append((a[keep, j] - b[keep, j]).mean())
+    if not d:
+        return np.nan, np.nan, 0
+    d = np.array(d)
+    err = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else np.nan
+    return 100 * d.mean() / ref, 100 * err / ref, len(d)
 
 
 def report(runs: list[dict]) -> None:
@@ -184,17 +167,18 @@ def report(runs: list[dict]) -> None:
             print(f"  {arm} - defaults, % of the defaults' mean (+- 1 sigma; "
                   f"{n_pairs - 1} dof, t = {k:.2f} for 95.45 %):")
             for q in FIELDS:
-                m, e, _ = paired(rs, arm, q)
-                m1, e1, _ = paired(rs, arm, q, "_h1")
-                m2, e2, _ = paired(rs, arm, q, "_h2")
+                m, e, _ = paired(rs, arm, q, 0.0, window)
+                m1, e1, _ = paired(rs, arm, q, 0.0, 0.5 * window)
+                m2, e2, _ = paired(rs, arm, q, 0.5 * window, window)
                 flag = "  BEYOND 2 %" if abs(m) - k * e > 2.0 else ""
                 print(f"    {q:5s} {m:+6.2f} +- {e:4.2f}   first half {m1:+6.2f} +- {e1:4.2f}"
                       f"   second half {m2:+6.2f} +- {e2:4.2f}{flag}")
             print("    by strain since the split (bin end: mean +- error):")
             for q in FIELDS:
-                cells = "  ".join(f"{hi:g}: {m:+.2f}+-{e:.2f}"
-                                  for hi, m, e, _ in since_split(rs, arm, q))
-                print(f"    {q:5s} {cells}")
+                cells = [(hi, *paired(rs, arm, q, lo, hi))
+                         for lo, hi in itertools.pairwise(SINCE_BINS) if lo < window]
+                print(f"    {q:5s} " + "  ".join(f"{hi:g}: {m:+.2f}+-{e:.2f}"
+                                                 for hi, m, e, n in cells if n))
 
 
 def main():
