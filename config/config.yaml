@@ -63,15 +63,17 @@ paper:
   check_captions: true       # the PDF's text (pypdf) must contain every caption
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: every case a figure needs at N = 200 and 4 strain (1 discarded), 1 seed: 105
-# runs, 18 of them for the phi_m map (bidisperse cases with few large spheres get up to
-# N = 540 so that the box holds four largest radii). Wall time and core-hours: README "Tiers";
-# each measurement with its command, commit and machine: docs/measurements.md.
-# The scheduler cost model below is fitted to measured default-tier runs
-# (benchmarks/fit_cost_model.py; docs/measurements.md): it bounds the median phi = 0.6 run and
-# overestimates dilute ones (`polysusp campaign config/config.yaml` prints it). Stress
-# correlation time measured at phi = 0.56: ~0.16 strain, so 0.5-strain blocks are nearly
-# independent.
+# Default tier: what an hour and a half on 2 cores can decide, and every figure drawn from it
+# (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
+# rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi = 0.6 where a verdict
+# rests on the point (polysusp.stats: one run there can sit in one long-lived state); the
+# monodisperse and near-monodisperse (delta 1.5) runs at N = 400, where they stay disordered
+# (at N = 200 they order into layers, docs/measurements.md); runs at phi <= 0.54 go on past
+# 4 strain until their error is decidable (at least 8 independent samples, at most 8 strain).
+# Wall time and core-hours: README "Tiers"; each measurement with its command, commit and
+# machine: docs/measurements.md. The scheduler cost model below is fitted to measured
+# default-tier runs (benchmarks/fit_cost_model.py): it bounds the median phi = 0.6 run and
+# overestimates dilute ones (`polysusp campaign config/config.yaml` prints it).
 simulation:
   n_particles: 200           # default N (raised per bidisperse case where the box is too small)
   strain: 4.0                # run length [strain] (paper 30)
@@ -85,54 +87,80 @@ simulation:
   # (sim.stiffness.initial_stiffness), raised during the transient
   cost:                      # measured CPU cost per particle-step and steps per strain
     overhead_s: 10.0
-    seconds_per_particle_step: 1.9e-5
-    steps_per_strain: 6300.0
+    seconds_per_particle_step: 2.1e-5
+    steps_per_strain: 7300.0
 
 campaign:
   groups:
-    - name: eta_vs_zeta      # eta_r vs zeta at phi = 0.6 for delta = 2, 3, 4
+    - name: mono_reference   # the reference of every reduction and of phi_m (3 seeds at 0.6)
       mono: true
-      bidisperse: {delta: [2, 3, 4], zeta: [0.15, 0.35, 0.50, 0.65, 0.85]}
-      phi: [0.60]
-    - name: bidisperse_phi   # eta_r, N1, N2, Pi vs zeta at several phi, delta = 3
-      mono: true
-      bidisperse: {delta: [3], zeta: [0.15, 0.35, 0.50, 0.65, 0.85]}
-      phi: [0.54, 0.58, 0.60]
-    - name: collapse         # eta_r vs phi and vs phi/phi_m, zeta = 0.65 and mono
-      mono: true
-      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
-      phi: [0.45, 0.50, 0.54, 0.58, 0.60]
-    - name: polydisperse     # rheology vs alpha, with the equivalent bidisperse systems
-      normal: {alpha: [0.05, 0.10, 0.15, 0.20]}
-      lognormal: {alpha: [0.05, 0.10, 0.15, 0.20, 0.25, 0.30]}
-      equivalent: true
-      phi: [0.58, 0.60]           # where mono also runs (alpha <= 0.1 vs mono claim)
-    - name: polydisperse_collapse   # a third, lower phi for the phi_m fits (collapse figure)
-      normal: {alpha: [0.10, 0.20]}
-      lognormal: {alpha: [0.10, 0.20, 0.30]}
-      phi: [0.50]
-    - name: decisions        # three seeds where a verdict at phi >= 0.58 rests on the point
-      # (polysusp.stats: one run there can sit in one long-lived state; the seed scatter is
-      # the error): mono phi_m, phi_m rising with delta, the reductions at phi = 0.6
-      mono: true
-      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
-      phi: [0.58, 0.60]
-      seeds: [1, 2, 3]
-    - name: decisions_phi06  # the delta = 4 minimum and the polydisperse reductions
-      bidisperse: {delta: [4], zeta: [0.35, 0.50]}
-      normal: {alpha: [0.20]}
-      lognormal: {alpha: [0.30]}
-      phi: [0.60]
-      seeds: [1, 2, 3]
-    - name: phi_m_map        # fills the (delta, zeta) plane for the phi_m map of `polysusp
-      # predict` (small here: delta 1.25, 1.5 beside the delta 2-4 cases above; 18 runs)
-      bidisperse: {delta: [1.25, 1.5], zeta: [0.35, 0.65, 0.85]}
-      phi: [0.50, 0.55, 0.58]     # three phi per case for the Maron-Pierce fits
-    - name: finite_size      # the paper's N = 2000 check, here 2 x N
-      normal: {alpha: [0.20]}
-      lognormal: {alpha: [0.30]}
       n_particles: 400
       phi: [0.60]
+      seeds: [1, 2, 3]
+      strain: 3.0            # the scatter of the 3 seeds is the error, not each run's length
+    - name: mono_curve       # the rest of the monodisperse curve (Maron-Pierce, collapse)
+      mono: true
+      n_particles: 400
+      phi: [0.58]
+    - name: mono_dilute
+      mono: true
+      n_particles: 400
+      phi: [0.45, 0.50, 0.54]
+      target_error: 0.05
+      max_strain: 8.0
+    - name: decisions        # phi_m rising with delta, the collapse, the delta = 4 minimum
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.60]
+      seeds: [1, 2, 3]
+    - name: decisions_d4_minimum
+      bidisperse: {delta: [4], zeta: [0.35, 0.50]}
+      phi: [0.60]
+      seeds: [1, 2, 3]
+    - name: collapse         # eta_r vs phi and phi/phi_m at zeta = 0.65 (with the two above)
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.58]
+    - name: collapse_dilute
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.45, 0.50, 0.54]
+      target_error: 0.05
+      max_strain: 8.0
+    - name: eta_vs_zeta      # the rest of eta_r vs zeta at phi = 0.6 (figure 2)
+      bidisperse: {delta: [2, 3], zeta: [0.15, 0.35, 0.50, 0.85]}
+      phi: [0.60]
+      strain: 3.0
+    - name: eta_vs_zeta_d4
+      bidisperse: {delta: [4], zeta: [0.85]}
+      phi: [0.60]
+      strain: 3.0
+    - name: bidisperse_phi   # eta_r, N1, N2, Pi vs zeta at three phi, delta = 3 (figure 3)
+      bidisperse: {delta: [3], zeta: [0.15, 0.35, 0.50, 0.85]}
+      phi: [0.54, 0.58]
+    - name: reductions       # the polydisperse reductions from mono at phi = 0.6
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      phi: [0.60]
+      seeds: [1, 2, 3]
+    - name: polydisperse     # rheology vs alpha with the equivalent bidisperse systems
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.20, 0.30]}
+      equivalent: true
+      phi: [0.60]
+    - name: polydisperse_collapse   # two more phi for the polydisperse phi_m fits (figure 7)
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.20, 0.30]}
+      phi: [0.58]
+    - name: polydisperse_dilute
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.20, 0.30]}
+      phi: [0.50]
+      target_error: 0.05
+      max_strain: 8.0
+    - name: phi_m_map        # the phi_m map of `polysusp predict` between mono and delta = 2
+      bidisperse: {delta: [1.5], zeta: [0.35, 0.65, 0.85]}
+      n_particles: 400
+      phi: [0.45, 0.50, 0.54]
+      target_error: 0.05
+      max_strain: 8.0
   particle_stress: {phi: 0.60}          # per-particle stress figure
   pair_distribution: {delta: 2, phi: 0.60}
   fit_min_points: 3

@@ -64,3 +64,38 @@ def test_phi_m_dof_combines_the_points():
     assert 2.0 <= d <= 8.0
     assert fitting.phi_m_dof(phi, err, [2.0, 2.0, 2.0, 0.0], 0.63) == 0.0
     assert fitting.phi_m_dof(phi, err, [np.inf] * 4, 0.63) == np.inf
+
+
+def test_fit_points_leave_out_undecidable_points_while_enough_remain():
+    mask = np.array([True, True, True, True, False])
+    eta = np.array([5.0, 9.0, 20.0, 40.0, 80.0])
+    assert fitting.fit_points(mask, eta, [3, 0, 2, 2, 2]).tolist() == [True, False, True,
+                                                                       True, False]
+    # two decidable points are too few: every point enters (and the fit has 0 dof)
+    assert fitting.fit_points(mask, eta, [3, 0, 0, 2, 2]).tolist() == [True] * 4 + [False]
+    assert fitting.fit_points(mask, eta, None).tolist() == [True] * 4 + [False]
+
+
+def test_a_wrong_point_without_dof_does_not_enter_the_fit():
+    """Synthetic truth: a case's point with dof 0 carries a value 30 % off; the fit over the
+    other four recovers the true phi_m and has degrees of freedom, and with the point
+    decidable the fit is pulled away by it."""
+    from polysusp.analysis import synthetic
+
+    rheo = synthetic.rheology(cases=["mono"], phis=(0.45, 0.5, 0.54, 0.58, 0.6), noise=0.0)
+    true = synthetic.synthetic_phi_m("mono")
+    eta = rheo["eta_r"].values.copy()
+    eta[0, 1] *= 1.3
+    rheo["eta_r"] = (("case", "phi"), eta)
+    rheo["eta_r_err"] = (("case", "phi"), 0.01 * eta)
+    dof = np.full(eta.shape, 2.0)
+    dof[0, 1] = 0.0
+    rheo["eta_r_dof"] = (("case", "phi"), dof)
+    fits = fitting.fit_rheology(rheo)
+    assert int(fits["n_points"].values[0]) == 4
+    assert fits["phi_m"].values[0] == pytest.approx(true, abs=1e-6)
+    assert fits["phi_m_dof"].values[0] >= 2.0
+    rheo["eta_r_dof"] = (("case", "phi"), np.full(eta.shape, 2.0))
+    pulled = fitting.fit_rheology(rheo)
+    assert int(pulled["n_points"].values[0]) == 5
+    assert abs(pulled["phi_m"].values[0] - true) > 1e-4  # dense points dominate the fit

@@ -10,7 +10,12 @@ Method (Maron & Pierce 1956; Pednekar et al. 2018 Eq. 1):
    by chi2_red; ``chi2_red`` = chi^2 / (n - 1) tells whether the form and the errors agree).
    Its degrees of freedom ``phi_m_dof`` are the Welch-Satterthwaite combination of the
    points' (``eta_r_dof``), each weighted by its share J_i / sigma_i of the fit (J the
-   derivative of the model by phi_m): 0 if a point that enters has none.
+   derivative of the model by phi_m): 0 if a point that enters has none. A point whose
+   error may not decide (``eta_r_dof`` 0: too few independent samples, or one seed at
+   phi >= 0.58, :mod:`polysusp.stats`) is left out of the case's fits when at least
+   ``min_points`` decidable points remain (:func:`fit_points`), so that one such point does
+   not take the degrees of freedom of a fit whose other points are sound; otherwise every
+   point enters and the fit has 0 degrees of freedom.
 
 For the normal stresses and the particle pressure the same singular form with a free
 amplitude, ``|X| = A (1 - phi/phi_m)^-2``, is fitted the same way (start from the line
@@ -146,6 +151,17 @@ def phi_m_dof(phi, err, dof, phi_m: float) -> float:
     return welch_dof(jac / err, dof)
 
 
+def fit_points(mask, eta, dof, min_points: int = 3) -> np.ndarray:
+    """Which points of one case enter its fits: those of ``mask`` with a positive finite
+    ``eta``, and of these only the decidable ones (``dof`` >= 1) if at least ``min_points``
+    of them remain (module docstring, item 2); ``dof`` None: all of them."""
+    ok = np.asarray(mask, bool) & np.isfinite(eta) & (np.asarray(eta, float) > 0)
+    if dof is None:
+        return ok
+    decidable = ok & (np.asarray(dof, float) >= 1.0)
+    return decidable if decidable.sum() >= min_points else ok
+
+
 def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology dataset"
                  ) -> xr.Dataset:
     """Per-case fits of the rheology dataset -> dataset on ``case`` (docs/design.md).
@@ -167,15 +183,15 @@ def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology 
     n = len(cases)
     for i, c in enumerate(cases):
         sel = rheo.sel(case=c)
-        m = sel["mask"].values
+        dof = sel["eta_r_dof"].values if "eta_r_dof" in sel else None
+        m = fit_points(sel["mask"].values, sel["eta_r"].values, dof, min_points)
         f = fit_maron_pierce(phi[m], sel["eta_r"].values[m], sel["eta_r_err"].values[m],
                              min_points)
         put("phi_m", i, f.phi_m, n)
         put("phi_m_err", i, f.phi_m_err, n)
-        if "eta_r_dof" in sel:
-            ok = m & np.isfinite(sel["eta_r"].values) & (sel["eta_r"].values > 0)
-            put("phi_m_dof", i, phi_m_dof(phi[ok], sel["eta_r_err"].values[ok],
-                                          sel["eta_r_dof"].values[ok], f.phi_m), n)
+        if dof is not None:
+            put("phi_m_dof", i, phi_m_dof(phi[m], sel["eta_r_err"].values[m], dof[m],
+                                          f.phi_m), n)
         put("chi2_red", i, f.chi2_red, n)
         put("n_points", i, f.n_points, n)
         for name in AMPLITUDE_FITS:
@@ -189,7 +205,7 @@ def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology 
     long = {"phi_m": "Maron-Pierce jamming fraction from eta_r",
             "phi_m_err": "standard error of phi_m", "chi2_red": "reduced chi^2 of the eta_r fit",
             "phi_m_dof": "degrees of freedom of phi_m_err (0: may not decide a verdict)",
-            "n_points": "number of phi values fitted"}
+            "n_points": "number of phi values fitted (decidable ones, fit_points)"}
     for name in AMPLITUDE_FITS:
         long[f"phi_m_{name}"] = f"jamming fraction from |{name}| = A (1 - phi/phi_m)^-2"
         long[f"phi_m_{name}_err"] = f"standard error of phi_m_{name}"
