@@ -362,3 +362,20 @@ def test_reduction_rows_caution_when_the_mono_reference_is_layered(rheo_fits):
     for claim in (name, "eta_r reduction from mono at the zeta minimum, delta=4, phi=0.60"):
         assert "mono reference is layered (S_y = 15)" in by[claim]["criterion"]
     assert by[name]["our_value"] == plain["our_value"]  # value unchanged
+
+
+def test_undecided_rows_say_which_tier_plans_them():
+    assert claims.planned_in("zeta_min_d2", "inconclusive", {"decide tier": ["zeta_min_d2"]}
+                             ) == "decide tier (target claim_zeta_min_d2)"
+    assert claims.planned_in("zeta_min_d2", "not run", {"decide tier": ["phi_m_mono"]}
+                             ) == claims.NOT_PLANNED
+    assert claims.planned_in("zeta_min_d2", "reproduced", {"decide tier": ["zeta_min_d2"]}) == ""
+    rheo = synthetic.rheology(noise=0.0)
+    rows = claims.claims_table(rheo, fitting.fit_rheology(rheo),
+                               plans={"decide tier": ["phi_m_mono"]})
+    for r in rows:
+        if r["verdict"] in ("reproduced", "contradicted"):
+            assert r["planned_in"] == ""
+        else:
+            assert r["planned_in"] in ("decide tier (target claim_phi_m_mono)",
+                                       claims.NOT_PLANNED)

@@ -1,9 +1,15 @@
 # Fit stage: Maron-Pierce phi_m per case and the paper-statement checks.
 # Logic: polysusp.analysis.fitting, polysusp.analysis.claims.
 # (snakemake --lint asks for conda/containers: none are reachable here, see docs/design.md.)
+import yaml
+
 from polysusp.analysis.campaign import claim_keys
 
 CLAIMS = config["campaign"]["claims"]
+# Where a claim this tier leaves undecided is planned (claims.csv column planned_in): the
+# claims the decide tier's campaign names, each with its target claim_<key>.
+with open(REPO / "config" / "decide.yaml") as _f:
+    CLAIM_PLANS = {"decide tier": claim_keys(yaml.safe_load(_f))}
 
 
 rule fit_maron_pierce:
@@ -49,6 +55,7 @@ rule claims_table:
         phi=CLAIMS["phi"],
         deltas=CLAIMS["deltas"],
         collapse_tolerance=CLAIMS["collapse_tolerance"],
+        plans=CLAIM_PLANS,
     script:
         "../scripts/claims_table.py"
 
@@ -76,6 +83,7 @@ rule claim_row:
         deltas=CLAIMS["deltas"],
         collapse_tolerance=CLAIMS["collapse_tolerance"],
         min_points=config["campaign"]["fit_min_points"],
+        plans=CLAIM_PLANS,
     script:
         "../scripts/claim_row.py"
 

@@ -10,6 +10,7 @@ with open(sm.log[0], "w") as log, exit_on_user_error(log):
     fits = fit_rheology(rheo, min_points=sm.params.min_points)
     row = claim_row(rheo, fits, sm.wildcards.key, phi=sm.params.phi,
                     deltas=tuple(sm.params.deltas),
-                    collapse_tolerance=sm.params.collapse_tolerance)
+                    collapse_tolerance=sm.params.collapse_tolerance,
+                    plans=dict(sm.params.plans))
     write_claims([row], sm.output.csv, sm.output.tex)
     print(row, file=log)

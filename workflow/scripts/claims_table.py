@@ -10,7 +10,8 @@ with open(sm.log[0], "w") as log, exit_on_user_error(log):
                         read_netcdf(sm.input.fits, "fit file"), phi=sm.params.phi,
                         deltas=tuple(sm.params.deltas),
                         collapse_tolerance=sm.params.collapse_tolerance,
-                        extra=predicted_claims(read_table(sm.input.predicted)))
+                        extra=predicted_claims(read_table(sm.input.predicted)),
+                        plans=dict(sm.params.plans))
     write_claims(rows, sm.output.csv, sm.output.tex)
     for r in rows:
         print(r, file=log)

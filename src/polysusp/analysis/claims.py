@@ -24,7 +24,9 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
   noise (:func:`collapse_excess`).
 
 Columns: :data:`COLUMNS`. ``needed_error`` is the error at which the claim could be decided
-(:meth:`~polysusp.analysis.verdict.Criterion.needed_error`).
+(:meth:`~polysusp.analysis.verdict.Criterion.needed_error`); ``planned_in``, for a row
+not decided (inconclusive or not run), the tier whose campaign names the claim and its
+per-claim target (:func:`planned_in`), or :data:`NOT_PLANNED`.
 """
 
 from __future__ import annotations
@@ -45,11 +47,13 @@ from .aggregate import layered_points
 from .verdict import INF, VERDICTS, Criterion
 
 COLUMNS = ("key", "claim", "paper_value", "null", "our_value", "error", "dof", "verdict",
-           "needed_error", "criterion")
+           "needed_error", "criterion", "planned_in")
 
 #: relative difference that counts as "different" in the claims of equality: the tolerance
 #: the scorecard grants the paper's stated reductions (~0.50, ~0.75)
 EQUAL_WITHIN = 0.10
+#: ``planned_in`` of an undecided claim that no tier's campaign names
+NOT_PLANNED = "no tier"
 #: frictionless random close packing, the null of the monodisperse phi_m (friction mu = 0.2)
 PHI_RCP = 0.64
 
@@ -495,21 +499,34 @@ def definitions(rheology: xr.Dataset, deltas=(2, 3, 4), collapse_tolerance: floa
             zeta_rows[-1], collapse_claim(collapse_tolerance)]
 
 
+def planned_in(key: str, verdict: str, plans: dict[str, str]) -> str:
+    """Where an undecided claim is planned: ``plans`` maps a tier's name to the claim keys
+    its campaign names (:func:`polysusp.analysis.campaign.claim_keys`); '' for a decided
+    claim, :data:`NOT_PLANNED` if no tier names it."""
+    if verdict in ("reproduced", "contradicted"):
+        return ""
+    tiers = [t for t, keys in plans.items() if key in keys]
+    return "; ".join(f"{t} (target claim_{key})" for t in tiers) or NOT_PLANNED
+
+
 def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2, 3, 4),
-                 collapse_tolerance: float = 0.15, extra=()) -> list[dict]:
-    """All claim rows (module docstring); ``extra``: more :class:`Claim` entries."""
+                 collapse_tolerance: float = 0.15, extra=(), plans=None) -> list[dict]:
+    """All claim rows (module docstring); ``extra``: more :class:`Claim` entries;
+    ``plans``: tier name -> the claim keys its campaign names (column ``planned_in``)."""
     inputs = Inputs(rheo, fits, phi)
     claims = definitions(rheo, deltas, collapse_tolerance) + list(extra)
     rows = [c.row(inputs) for c in claims]
+    for r in rows:
+        r["planned_in"] = planned_in(r["key"], r["verdict"], plans or {})
     assert all(r["verdict"] in VERDICTS for r in rows)
     return rows
 
 
 def claim_row(rheo: xr.Dataset, fits: xr.Dataset, key: str, phi: float = 0.6,
-              deltas=(2, 3, 4), collapse_tolerance: float = 0.15) -> dict:
+              deltas=(2, 3, 4), collapse_tolerance: float = 0.15, plans=None) -> dict:
     """The row of the claim ``key`` computed on ``rheo`` and ``fits`` (the runs of the groups
     that decide it); UserError naming the keys there are if the data have no such claim."""
-    rows = claims_table(rheo, fits, phi, deltas, collapse_tolerance)
+    rows = claims_table(rheo, fits, phi, deltas, collapse_tolerance, plans=plans)
     for r in rows:
         if r["key"] == key:
             return r
