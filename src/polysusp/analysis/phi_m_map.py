@@ -34,6 +34,7 @@ import xarray as xr
 
 from ..case import Case
 from ..errors import UserError
+from . import select
 
 #: observables of the pooled scaling forms and their signs (N2 < 0, Pi > 0)
 SCALING_FORMS = {"N2": -1.0, "Pi": 1.0}
@@ -51,12 +52,19 @@ def map_nodes(fits: xr.Dataset) -> dict:
     pm = np.asarray(fits["phi_m"].values, float)
     pe = np.asarray(fits["phi_m_err"].values, float)
     ok = np.isfinite(pm) & np.isfinite(pe)
-    if "mono" not in cases or not ok[cases.index("mono")]:
+    mono = select.mono_case(fits)
+    if mono is None or not ok[cases.index(mono)]:
         raise UserError("the phi_m map needs the Maron-Pierce fit of the monodisperse case "
                         "(mono at 3 or more phi); run the campaign's mono group")
-    i0 = cases.index("mono")
+    i0 = cases.index(mono)
     bi = []
     for i, c in enumerate(cases):
+        if "family" in fits.variables:  # base cases by their coordinates (select)
+            if not ok[i] or c not in select.cases(fits, "bidisperse"):
+                continue
+            bi.append((float(fits["delta"].sel(case=c)), float(fits["zeta"].sel(case=c)),
+                       pm[i], pe[i], c))
+            continue
         try:
             info = Case.parse(c)
         except UserError:

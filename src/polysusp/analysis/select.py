@@ -108,6 +108,15 @@ def one_case(ds: xr.Dataset, family: str, **coords) -> str | None:
     return found[0] if found else None
 
 
+def mono_case(ds: xr.Dataset) -> str | None:
+    """The monodisperse base case (fewest particles; ``mono`` or e.g. ``mono_N400`` when a
+    tier runs it at another N), or None; by name for datasets without case coordinates."""
+    if "family" not in ds.variables:
+        names = [str(c) for c in np.asarray(ds["case"].values)]
+        return "mono" if "mono" in names else None
+    return one_case(ds, "mono")
+
+
 def _coord(ds: xr.Dataset, case: str, key: str) -> float:
     _column(ds, key)
     return float(ds[key].sel(case=case).values)

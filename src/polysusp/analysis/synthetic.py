@@ -441,5 +441,7 @@ def claims():
             "verdict": ["reproduced", "contradicted", "inconclusive", "not run"],
             "needed_error": [0.15, 0.008, 0.25, float("nan")],
             "criterion": ["synthetic"] * 4,
+            "planned_in": ["", "", "decide tier (target claim_reduction_normal_a0.20)",
+                           "no tier"],
         }
     )

@@ -39,7 +39,8 @@ def prepare(rheology: xr.Dataset, delta: float = 3, phis=None, phi_min: float = 
         if i is None:
             missing.append(phi)
             continue
-        n_bi = int(np.sum(curve(rheology, delta, float(all_phi[i]))["case"] != "mono"))
+        n_bi = int(np.sum(curve(rheology, delta, float(all_phi[i]))["case"]
+                          != select.mono_case(rheology)))
         if n_bi == 0:
             missing.append(phi)
             continue

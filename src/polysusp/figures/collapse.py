@@ -75,9 +75,9 @@ def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
     if lost:
         notes.append(f"no bidisperse runs at zeta = {zeta:g} for delta = "
                      + ", ".join(f"{d:g}" for d, _ in lost))
-    names = set(np.asarray(rheology["case"].values).astype(str))
-    if with_mono and "mono" in names:
-        found = [(1.0, "mono")] + found
+    mono = select.mono_case(rheology)
+    if with_mono and mono is not None:
+        found = [(1.0, mono)] + found
     elif with_mono:
         notes.append("no monodisperse runs")
     for d, case in found:
@@ -87,7 +87,7 @@ def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
             continue
         if s["x"] is None:
             notes.append(f"{case}: no Maron-Pierce fit")
-        s["label"] = "monodisperse" if case == "mono" else rf"$\delta = {d:g}$"
+        s["label"] = "monodisperse" if case == mono else rf"$\delta = {d:g}$"
         out.append(s)
     return {"zeta": float(zeta), "series": out, "notes": notes}
 

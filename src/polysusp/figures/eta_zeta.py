@@ -30,12 +30,13 @@ def prepare(rheology: xr.Dataset, deltas=(2, 3, 4), phi: float = 0.6) -> dict:
     notes: list[str] = []
     t = select.case_table(rheology)
     bi = [c for c, f in zip(t["case"], t["family"]) if f == "bidisperse"]
-    use_phi = select.pick_phi(rheology, bi + ["mono"] * ("mono" in t["case"]), phi, notes,
+    mono = select.mono_case(rheology)
+    use_phi = select.pick_phi(rheology, bi + [mono] * (mono is not None), phi, notes,
                               "eta_r(zeta)")
     curves = {}
     for d in deltas:
         c = curve(rheology, d, use_phi) if use_phi is not None else None
-        if c is None or not np.any(c["case"] != "mono"):
+        if c is None or not np.any(c["case"] != mono):
             notes.append(f"no bidisperse runs with delta = {d:g}")
             continue
         curves[float(d)] = c

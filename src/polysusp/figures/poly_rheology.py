@@ -27,10 +27,11 @@ def curve(ds: xr.Dataset, family: str, quantity: str, phi: float, with_mono: boo
         v, e = select.values(ds, c, quantity, phi)
         if np.isfinite(v):
             rows.append((float(t["alpha"][i]), float(v), float(e), c))
-    if with_mono and rows and "mono" in t["case"]:
-        v, e = select.values(ds, "mono", quantity, phi)
+    mono = select.mono_case(ds)
+    if with_mono and rows and mono is not None:
+        v, e = select.values(ds, mono, quantity, phi)
         if np.isfinite(v):
-            rows.append((0.0, float(v), float(e), "mono"))
+            rows.append((0.0, float(v), float(e), mono))
     rows.sort(key=lambda r: r[0])
     return {
         "alpha": np.array([r[0] for r in rows], dtype=float),
@@ -49,6 +50,7 @@ def prepare(rheology: xr.Dataset, phis=None, phi_min: float = 0.5, with_mono: bo
     if phis is None:
         phis = [float(p) for p in all_phi if p >= phi_min - 1e-9]
     panels = {}
+    mono = select.mono_case(rheology)
     for q in select.QUANTITIES:
         for fam in FAMILIES:
             d = {}
@@ -57,13 +59,13 @@ def prepare(rheology: xr.Dataset, phis=None, phi_min: float = 0.5, with_mono: bo
                     continue
                 poly = curve(rheology, fam, q, phi, with_mono)
                 eqbi = curve(rheology, f"eqbi_{fam}", q, phi, with_mono)
-                if np.any(poly["case"] != "mono") or np.any(eqbi["case"] != "mono"):
+                if np.any(poly["case"] != mono) or np.any(eqbi["case"] != mono):
                     d[float(phi)] = {"poly": poly, "eqbi": eqbi}
             panels[(q, fam)] = d
     for fam in FAMILIES:
         if not panels[("eta_r", fam)]:
             notes.append(f"no {fam} runs in this tier")
-        elif not any(np.any(v["eqbi"]["case"] != "mono")
+        elif not any(np.any(v["eqbi"]["case"] != mono)
                      for v in panels[("eta_r", fam)].values()):
             notes.append(f"no equivalent bidisperse runs of the {fam} cases")
     drawn = sorted({str(c) for fam in FAMILIES for v in panels[("eta_r", fam)].values()

@@ -20,6 +20,7 @@ from ..errors import UserError
 #: value selection shared with the claims: one implementation, in polysusp.analysis.select
 values = _analysis_select.values
 simulated = _analysis_select.simulated
+mono_case = _analysis_select.mono_case
 
 #: the four rheological quantities, in the order of the paper's panels
 QUANTITIES = ("eta_r", "N1", "N2", "Pi")

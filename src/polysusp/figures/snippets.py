@@ -397,16 +397,18 @@ def highlights_typ(rheology: xr.Dataset, fits: xr.Dataset) -> str:
               "eta-mono-max": dash, "eta-mono-max-err": dash, "phi-mono-max": dash,
               "dataset-tier": str(rheology.attrs.get("tier", "?")),
               "error-method": error_method_text(rheology.attrs)}
-    if "mono" in fits["case"].values:
-        values["phi-m-mono"] = f"{float(fits['phi_m'].sel(case='mono')):.3f}"
+    mono_fit = select.mono_case(fits)
+    if mono_fit is not None:
+        values["phi-m-mono"] = f"{float(fits['phi_m'].sel(case=mono_fit)):.3f}"
         if "phi_m_err" in fits:
-            values["phi-m-mono-err"] = f"{float(fits['phi_m_err'].sel(case='mono')):.3f}"
+            values["phi-m-mono-err"] = f"{float(fits['phi_m_err'].sel(case=mono_fit)):.3f}"
     mask = np.asarray(rheology["mask"].values, dtype=bool)
     phis = np.asarray(rheology["phi"].values, dtype=float)
     if mask.any():
         values["phi-max"] = f"{phis[mask.any(axis=0)].max():g}"
-    if "mono" in rheology["case"].values:
-        v, e = select.values(rheology, "mono", "eta_r")
+    mono = select.mono_case(rheology)
+    if mono is not None:
+        v, e = select.values(rheology, mono, "eta_r")
         ok = np.isfinite(v)
         if ok.any():
             k = np.nonzero(ok)[0][-1]
