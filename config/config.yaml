@@ -67,8 +67,8 @@ paper:
 # (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
 # rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi = 0.6 where a verdict
 # rests on the point (polysusp.stats: one run there can sit in one long-lived state); the
-# monodisperse and near-monodisperse (delta 1.5) runs at N = 400, where fewer of them order
-# into layers than at N = 200 (but still some: docs/measurements.md); runs at phi <= 0.54 go on past
+# monodisperse and near-monodisperse (delta 1.5) runs at N = 400 (4 of its 13 still order into
+# layers there, as about a third did at N = 200: docs/measurements.md); runs at phi <= 0.54 go on past
 # 4 strain until their error is decidable (at least 8 independent samples, at most 8 strain).
 # Wall time and core-hours: README "Tiers"; each measurement with its command, commit and
 # machine: docs/measurements.md. The scheduler cost model below is fitted to measured
