@@ -58,9 +58,11 @@ def map_nodes(fits: xr.Dataset) -> dict:
                         "(mono at 3 or more phi); run the campaign's mono group")
     i0 = cases.index(mono)
     bi = []
+    by_coords = "family" in fits.variables  # base cases by their coordinates (select)
+    base_bi = set(select.cases(fits, "bidisperse")) if by_coords else set()
     for i, c in enumerate(cases):
-        if "family" in fits.variables:  # base cases by their coordinates (select)
-            if not ok[i] or c not in select.cases(fits, "bidisperse"):
+        if by_coords:
+            if not ok[i] or c not in base_bi:
                 continue
             bi.append((float(fits["delta"].sel(case=c)), float(fits["zeta"].sel(case=c)),
                        pm[i], pe[i], c))
