@@ -1,14 +1,15 @@
 # Decide tier: the runs that decide the paper's central claims, each group naming the claims
 # it serves (target claim_<key>: `snakemake -j2 --configfile config/decide.yaml claim_zeta_min_d2`
 # runs exactly those runs and writes results/claims/zeta_min_d2.csv). Applied on top of
-# config/config.yaml. Every point a verdict at phi >= 0.58 rests on has at least three seeds
-# (polysusp.stats: their scatter is the error). The monodisperse reference runs at N = 400 as
-# in the default tier (at N = 200 one of three seeds orders into layers at phi 0.58 and 0.6).
-# Claims of equality are decided at phi = 0.55, where the paper states them too ("for all
-# volume fractions studied") and fluctuations are smaller; their near-monodisperse cases run
-# at N = 400 (a log-normal alpha = 0.05 box of N = 400 still ordered at phi = 0.6,
-# docs/measurements.md; the figures and the claims table flag a layered point). Its measured
-# cost and verdicts: README, "Tiers".
+# config/config.yaml. Every point a verdict at phi >= 0.58 rests on has three seeds or more
+# (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
+# delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
+# into layers, at N = 1000 none of those measured did (docs/measurements.md; the figures and
+# the claims table still flag a layered point). Claims of equality are decided at phi = 0.55,
+# where the paper states them too ("for all volume fractions studied") and fluctuations are
+# smaller. The predicted-phi_m claims test the map at nodes placed on the equivalent
+# bidisperse systems of the sampled size distributions (delta, zeta of results/psd). Its
+# measured cost and verdicts: README, "Tiers".
 tier: decide
 
 simulation:
@@ -21,37 +22,61 @@ campaign:
   groups:
     - name: mono_reference     # the reference of every reduction, and the densest phi_m point
       mono: true
-      n_particles: 400
+      n_particles: 1000
       phi: [0.60]
-      claims: [zeta_min_d2, zeta_min_d4, reduction_min_d4, phi_m_mono, phi_m_rises, collapse,
-               reduction_normal_a0.20, reduction_lognormal_a0.30, lognormal_below_normal]
+      strain: 3.0              # the scatter of the 3 seeds is the error
+      claims: &mono_claims [zeta_min_d2, zeta_min_d4, reduction_min_d4, phi_m_mono,
+                            phi_m_rises, collapse, reduction_normal_a0.20,
+                            reduction_lognormal_a0.30, lognormal_below_normal,
+                            predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
     - name: mono_curve         # the rest of the monodisperse Maron-Pierce curve
       mono: true
-      n_particles: 400
-      phi: [0.45, 0.50, 0.54, 0.58]
-      claims: [phi_m_mono, phi_m_rises, collapse]
+      n_particles: 1000
+      phi: [0.58]
+      claims: &curve_claims [phi_m_mono, phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
+                             predicted_phi_m_lognormal_a0.30]
+    - name: mono_dilute
+      mono: true
+      n_particles: 1000
+      phi: [0.45, 0.50, 0.54]
+      seeds: [1]
+      claims: *curve_claims
     - name: zeta_minimum       # position of the minimum to the paper's 0.05, and its depth
       bidisperse: {delta: [2, 4], zeta: [0.35, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.85]}
       phi: [0.60]
       claims: [zeta_min_d2, zeta_min_d4, reduction_min_d4]
     - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3, 4 at zeta = 0.65
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
-      phi: [0.45, 0.50, 0.54, 0.58, 0.60]
-      claims: [phi_m_mono, phi_m_rises, collapse]
+      phi: [0.58, 0.60]
+      claims: &phi_m_claims [phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
+                             predicted_phi_m_lognormal_a0.30, finite_size_bi_d2_z0.65_N400]
+    - name: phi_m_dilute
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      phi: [0.45, 0.50, 0.54]
+      seeds: [1]
+      claims: *phi_m_claims
     - name: reductions         # the polydisperse reductions from mono at phi = 0.6
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}
       phi: [0.60]
-      claims: [reduction_normal_a0.20, reduction_lognormal_a0.30, lognormal_below_normal]
-    - name: small_alpha        # alpha <= 0.1 equal to mono; N = 400 against layering
+      claims: [reduction_normal_a0.20, reduction_lognormal_a0.30, lognormal_below_normal,
+               predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30,
+               finite_size_normal_a0.20_N400, finite_size_lognormal_a0.30_N400]
+    - name: finite_size        # the central cases at 2N (claims finite_size_<case>_N400)
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      bidisperse: {delta: [2], zeta: [0.65]}
+      n_particles: 400
+      phi: [0.60]
+      claims: [finite_size_normal_a0.20_N400, finite_size_lognormal_a0.30_N400,
+               finite_size_bi_d2_z0.65_N400]
+    - name: small_alpha        # alpha <= 0.1 equal to mono
       mono: true
       normal: {alpha: [0.05, 0.10]}
       lognormal: {alpha: [0.05, 0.10]}
       phi: [0.55]
-      n_particles: 400
+      n_particles: 1000
       seeds: [1, 2, 3, 4]
-      target_error: 0.04
-      max_strain: 12.0
       claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
                equal_mono_lognormal_a0.10]
     - name: equivalents        # polydisperse equal to its equivalent bidisperse system
@@ -63,11 +88,28 @@ campaign:
       target_error: 0.04
       max_strain: 12.0
       claims: [equivalent_normal_a0.20_eta_r, equivalent_lognormal_a0.30_eta_r]
-    - name: phi_m_map          # the phi_m map of `polysusp predict` (predicted-phi_m rows)
-      bidisperse: {delta: [1.25, 1.5], zeta: [0.35, 0.65, 0.85]}
-      n_particles: 400         # near-monodisperse: N = 400 as the monodisperse runs
+    - name: predicted          # the polydisperse phi_m curves the predictions are tested on,
+      normal: {alpha: [0.20]}  # and the map node at the equivalent of lognormal_a0.30's sample
+      lognormal: {alpha: [0.30]}
+      bidisperse: {delta: [1.75], zeta: [0.74]}
+      phi: [0.58]
+      claims: &predicted_claims [predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
+    - name: predicted_dilute
+      normal: {alpha: [0.20]}
+      lognormal: {alpha: [0.30]}
+      bidisperse: {delta: [1.75], zeta: [0.74]}
       phi: [0.45, 0.50, 0.54]
       seeds: [1]
-      target_error: 0.05       # to a decidable error (as the default tier's dilute runs)
-      max_strain: 8.0
+      claims: *predicted_claims
+    - name: predicted_node_d1.5    # map node at the equivalent of normal_a0.20's sample
+      bidisperse: {delta: [1.5], zeta: [0.78]}
+      n_particles: 1000        # delta 1.5: near-monodisperse
+      phi: [0.58]
+      claims: *predicted_claims
+    - name: predicted_node_d1.5_dilute
+      bidisperse: {delta: [1.5], zeta: [0.78]}
+      n_particles: 1000
+      phi: [0.45, 0.50, 0.54]
+      seeds: [1]
+      claims: *predicted_claims
   claims: {deltas: [2, 4]}

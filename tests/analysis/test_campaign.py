@@ -192,3 +192,34 @@ def test_claim_runs_are_the_runs_of_the_groups_naming_the_claim():
     assert {j.case for j in cp.claim_runs(cfg, "reduction_normal_a0.20")} == {"mono"}
     with pytest.raises(UserError, match="no campaign group names the claim 'collapse'"):
         cp.claim_runs(cfg, "collapse")
+
+
+def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
+    """A typo in a group's claims would only show after hours of runs (claim_row: 'cannot
+    be formed'): every key config/decide.yaml names is a row of the claims table of its own
+    runs (synthetic run files of the tier's campaign), or the prediction of one of its
+    polydisperse cases."""
+    from pathlib import Path
+
+    import yaml
+
+    from polysusp.analysis.aggregate import build_rheology
+    from polysusp.analysis.claims import claims_table
+    from polysusp.analysis.fitting import fit_rheology
+    from polysusp.analysis.synthetic import write_synthetic_campaign
+    from polysusp.case import POLY_FAMILIES, Case
+
+    repo = Path(__file__).resolve().parents[2]
+    with open(repo / "config/config.yaml") as a, open(repo / "config/decide.yaml") as b:
+        base, over = yaml.safe_load(a), yaml.safe_load(b)
+    cfg = {**base, "simulation": {**base["simulation"], **over["simulation"]},
+           "campaign": {**base["campaign"], **over["campaign"]}}
+    paths = write_synthetic_campaign(cfg, tmp_path, noise=0.05)
+    rheo = build_rheology(paths, tier="decide")
+    keys = {r["key"] for r in claims_table(rheo, fit_rheology(rheo, min_points=3),
+                                           deltas=tuple(cfg["campaign"]["claims"]["deltas"]))}
+    poly = {c for c in cp.cases_of(cp.expand_campaign(cfg)) if Case.parse(c).family in POLY_FAMILIES}
+    keys |= {f"predicted_phi_m_{c}" for c in poly}
+    named = cp.claim_keys(cfg)
+    assert len(named) >= 20
+    assert set(named) <= keys, sorted(set(named) - keys)

@@ -94,3 +94,37 @@ def test_claims_plan_cpu_from_the_runs_behind_each_claim(tmp_path, capsys):
     assert main(["claims-plan", str(tmp_path / "t.csv"), "--measured", str(tmp_path / "c.yaml"),
                  "--runs", str(tmp_path / "nowhere")]) == 2
     assert "does not exist" in capsys.readouterr().err
+
+
+def test_rows_without_degrees_of_freedom_need_seeds_not_only_error():
+    """A row of dof 0 (a point with too few seeds at phi >= 0.58) is decided only by a tier
+    giving its points MIN_SEEDS seeds, however small its projected error."""
+    table = pd.DataFrame({"claim": ["z", "w"], "key": ["zeta", "wide"],
+                          "verdict": ["inconclusive"] * 2, "error": [0.02, 0.02],
+                          "needed_error": [0.05, 0.05], "dof": [0.0, 12.0]})
+    tiers = {"one_seed": 600.0, "three_seeds": 600.0}
+    got = plan.plan(table, 600.0, tiers).set_index("claim")
+    assert got.loc["z", "decided_by"] == "needs seeds"   # seeds unknown: not decidable
+    assert got.loc["w", "decided_by"] == "one_seed"
+    per = {"one_seed": {"zeta": (600.0, 1)}, "three_seeds": {"zeta": (1800.0, 3)}}
+    got = plan.plan(table, 600.0, tiers, claim_budgets=per).set_index("claim")
+    assert got.loc["z", "decided_by"] == "three_seeds"
+    assert got.loc["z", "error_three_seeds"] == pytest.approx(0.02 / math.sqrt(3))
+    per = {"three_seeds": {"zeta": (0.0, 0)}}                # a tier that does not run it
+    got = plan.plan(table, 600.0, {"three_seeds": 600.0}, claim_budgets=per).set_index("claim")
+    assert math.isinf(got.loc["z", "error_three_seeds"])
+    assert got.loc["z", "decided_by"] == ""
+
+
+def test_claim_budget_is_the_least_run_point_of_the_groups_naming_it():
+    cfg = {"simulation": {"n_particles": 100, "strain": 4.0, "transient": 1.0, "seeds": [1]},
+           "campaign": {"groups": [
+               {"name": "mono", "mono": True, "phi": [0.6], "n_particles": 400,
+                "seeds": [1, 2, 3], "claims": ["r"]},
+               {"name": "poly", "normal": {"alpha": [0.2]}, "phi": [0.6], "seeds": [1, 2],
+                "target_error": 0.05, "max_strain": 9.0, "claims": ["r"]},
+               {"name": "other", "lognormal": {"alpha": [0.3]}, "phi": [0.6]}]}}
+    assert plan.claim_budget(cfg, "r") == (2 * 100 * (9.0 - 1.0), 2)  # poly: 2 seeds to cap 9
+    assert plan.claim_budget(cfg, "unplanned") == (0.0, 0)             # tier plans by claims
+    plain = {"simulation": cfg["simulation"]}
+    assert plan.claim_budget(plain, "r") == (300.0, 1)                 # tier-wide

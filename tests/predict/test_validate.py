@@ -13,8 +13,10 @@ from polysusp.errors import UserError
 from polysusp.predict.validate import (
     COLUMNS,
     PHI_M_USEFUL,
+    case_claims,
     predict_cases,
     predicted_claims,
+    prediction_key_case,
     read_table,
     write_table,
 )
@@ -75,3 +77,16 @@ def test_prediction_table_round_trip(tmp_path):
     (tmp_path / "bad.csv").write_text("case,x\na,1\n")
     with pytest.raises(UserError, match="has no column"):
         read_table(tmp_path / "bad.csv")
+
+
+def test_prediction_key_names_its_case_and_case_claims_build_their_own_map():
+    assert prediction_key_case("predicted_phi_m_normal_a0.20") == "normal_a0.20"
+    assert prediction_key_case("predicted_phi_m_") is None
+    assert prediction_key_case("phi_m_mono") is None
+    cases = ["mono", "bi_d2_z0.35", "bi_d2_z0.65", "normal_a0.20"]
+    fits = _fits(cases, [0.62, 0.64, 0.65, 0.648], [0.002] * 4)
+    radii = {"normal_a0.20": bidisperse_radii(2.0, 0.65, 20000)[0]}
+    (claim,) = case_claims(fits, None, radii)
+    row = claim.row(Inputs(None, None))
+    assert row["key"] == "predicted_phi_m_normal_a0.20"
+    assert row["our_value"] == pytest.approx(0.65 - 0.648, abs=5e-4)  # the node it sits on

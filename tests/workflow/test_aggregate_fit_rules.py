@@ -29,9 +29,10 @@ CONFIG = {
             {"name": "zeta", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.35, 0.65]},
              "phi": [0.60]},
             {"name": "collapse", "mono": True, "bidisperse": {"delta": [2], "zeta": [0.65]},
-             "phi": [0.45, 0.50, 0.55, 0.60], "claims": ["phi_m_mono"]},
+             "phi": [0.45, 0.50, 0.55, 0.60],
+             "claims": ["phi_m_mono", "predicted_phi_m_normal_a0.20"]},
             {"name": "poly", "normal": {"alpha": [0.20]}, "equivalent": True,
-             "phi": [0.55, 0.60]},
+             "phi": [0.45, 0.50, 0.55, 0.60], "claims": ["predicted_phi_m_normal_a0.20"]},
         ],
         "claims": {"deltas": [2]},
     },
@@ -118,6 +119,13 @@ def test_per_claim_target_uses_its_groups_runs(workdir):
     assert row["key"] == "phi_m_mono"
     assert row["our_value"] == full["phi_m_mono"]["our_value"]
     assert row["verdict"] == full["phi_m_mono"]["verdict"]
+    key = "predicted_phi_m_normal_a0.20"  # the map of the claim's own runs, the case's radii
+    run_snakemake(tmp, CONFIG, [f"claim_{key}"])
+    with open(tmp / f"results/claims/{key}.csv") as fh:
+        (row,) = list(csv.DictReader(fh))
+    assert row["verdict"] != "not run" and float(row["error"]) > 0
+    for col in ("our_value", "error", "verdict"):
+        assert row[col] == full[key][col]
     bad = run_snakemake(tmp, CONFIG, ["results/claims/collapse.csv"], check=False)
     assert bad.returncode != 0 and "no campaign group names the claim 'collapse'" in (
         bad.stdout + bad.stderr)

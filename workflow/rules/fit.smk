@@ -4,6 +4,7 @@
 import yaml
 
 from polysusp.analysis.campaign import claim_keys
+from polysusp.predict.validate import prediction_key_case
 
 CLAIMS = config["campaign"]["claims"]
 # Where a claim this tier leaves undecided is planned (claims.csv column planned_in): the
@@ -60,12 +61,27 @@ rule claims_table:
         "../scripts/claims_table.py"
 
 
+def claim_radii(wildcards):
+    """Input function of rule claim_row: the sampled radii of the case a prediction claim
+    (predicted_phi_m_<case>) tests (PREDICT_CASES, predict.smk), else nothing."""
+    from polysusp.errors import UserError
+
+    case = prediction_key_case(wildcards.key)
+    if case is None:
+        return []
+    if case not in PREDICT_CASES:
+        raise UserError(f"claim {wildcards.key}: {case} is not a polydisperse case of the "
+                        "campaign")
+    return [PREDICT_CASES[case]]
+
+
 rule claim_row:
     """One claim on exactly the runs of the groups that name it (campaign group key claims):
     results/claims/{key}.csv and .tex; target claim_<key>."""
     input:
         runs=CAMPAIGN.claim_files,
-        src=package_sources("analysis"),
+        radii=config_guarded(claim_radii),
+        src=package_sources("analysis", "predict", "psd"),
     output:
         csv=ensure("results/claims/{key}.csv", non_empty=True),
         tex=ensure("results/claims/{key}.tex", non_empty=True),

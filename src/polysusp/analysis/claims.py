@@ -523,10 +523,11 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2
 
 
 def claim_row(rheo: xr.Dataset, fits: xr.Dataset, key: str, phi: float = 0.6,
-              deltas=(2, 3, 4), collapse_tolerance: float = 0.15, plans=None) -> dict:
+              deltas=(2, 3, 4), collapse_tolerance: float = 0.15, plans=None, extra=()) -> dict:
     """The row of the claim ``key`` computed on ``rheo`` and ``fits`` (the runs of the groups
-    that decide it); UserError naming the keys there are if the data have no such claim."""
-    rows = claims_table(rheo, fits, phi, deltas, collapse_tolerance, plans=plans)
+    that decide it; ``extra``: more :class:`Claim` entries, as in :func:`claims_table`);
+    UserError naming the keys there are if the data have no such claim."""
+    rows = claims_table(rheo, fits, phi, deltas, collapse_tolerance, extra=extra, plans=plans)
     for r in rows:
         if r["key"] == key:
             return r

@@ -9,6 +9,12 @@ uncorrelated strain windows and seeds), so ``error_tier = error * sqrt(budget_me
 budget_tier)``. Systematic shifts (layering, finite-N bias, short transients) are not
 projected. A row is decidable by a tier when its projected error is at most
 ``needed_error``; ``factor = (error / needed_error)^2`` is the budget multiple it needs.
+A tier that names a claim in its groups (key ``claims``) is budgeted on that claim's runs:
+the least-run (case, phi) point of those groups (:func:`claim_budget`). A row with fewer
+than one degree of freedom (a point it rests on has too few seeds at phi >= 0.58,
+:mod:`polysusp.analysis.aggregate`) is decided only by a tier that gives every point of the
+claim at least :data:`~polysusp.stats.MIN_SEEDS` seeds: error alone does not make it
+decidable.
 
 CPU (``cpu_h``, core-hours): with the measured runs' own CPU seconds (run-file attribute
 ``cpu_seconds``), a claim needs ``factor x`` the CPU of the runs behind it: those of the
@@ -25,6 +31,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..errors import UserError
+from ..stats import MIN_SEEDS
 from .campaign import claim_keys, claim_runs, expand_campaign, job_index, simulation_settings
 
 
@@ -36,22 +43,48 @@ def budget(config: dict) -> float:
         sim["seeds"])
 
 
+def claim_budget(config: dict, key: str) -> tuple[float, int]:
+    """(particle-strains, seeds) of the least-run (case, phi) point among the runs of the
+    groups naming claim ``key`` in a tier's config: sum over its seeds of N x (strain cap -
+    transient), the cap being ``max_strain`` for precision-targeted runs (an upper bound).
+    Without a group naming it: the tier-wide :func:`budget` and ``simulation.seeds`` if the
+    tier names no claim at all, else (0, 0): a tier planned by claims does not run the others.
+    """
+    named = claim_keys(config)
+    if key not in named:
+        if named:
+            return 0.0, 0
+        return budget(config), len(simulation_settings(config)["seeds"])
+    points: dict[tuple, list[float]] = {}
+    for j in claim_runs(config, key):
+        points.setdefault((j.case, j.phi_str), []).append(
+            j.n_particles * (j.strain_cap - j.transient))
+    least = min(points.values(), key=sum)
+    return float(sum(least)), min(len(v) for v in points.values())
+
+
 def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
-         cpu_seconds: dict[str, float] | None = None) -> pd.DataFrame:
+         cpu_seconds: dict[str, float] | None = None,
+         claim_budgets: dict[str, dict[str, tuple[float, int]]] | None = None) -> pd.DataFrame:
     """Per claim: verdict, error, needed_error, budget factor, the projected error in each
     tier (column ``error_<tier>``) and the first tier (in the given order) whose projected
     error is at most the needed error (``decided_by``; '' if none; 'not run', 'no error' or
-    'in the null' where nothing can be projected). With ``cpu_seconds`` ({claim key: CPU
-    seconds of the runs behind it}, key ``""`` for claims without their own runs) also
-    ``cpu_h``: the core-hours that decide it (module docstring)."""
+    'in the null' where nothing can be projected; 'needs seeds' where a row of 0 degrees of
+    freedom would be precise enough but no tier gives its points MIN_SEEDS seeds). Tier
+    budgets are ``tiers`` ({name: particle-strains}), per claim key overridden by
+    ``claim_budgets`` ({name: {key: (particle-strains, seeds)}}, :func:`claim_budget`); a
+    row with dof < 1 needs a tier known to give it MIN_SEEDS seeds. With ``cpu_seconds``
+    ({claim key: CPU seconds of the runs behind it}, key ``""`` for claims without their own
+    runs) also ``cpu_h``: the core-hours that decide it (module docstring)."""
     out = []
     for _, r in claims.iterrows():
         err, need = float(r["error"]), float(r["needed_error"])
+        key = str(r.get("key", "") or "")
+        dof = float(r["dof"]) if "dof" in r and str(r["dof"]) not in ("", "nan") else math.inf
         factor = (err / need) ** 2 if need > 0 else math.nan
         row = {"claim": r["claim"], "verdict": r["verdict"], "error": err, "needed_error": need,
                "factor": factor}
         if cpu_seconds is not None:
-            key = str(r.get("key", "") or "")
             cpu = cpu_seconds.get(key, cpu_seconds.get("", math.nan))
             row["cpu_h"] = max(factor, 1.0) * cpu / 3600.0 if math.isfinite(factor) else math.nan
         if r["verdict"] == "not run":
@@ -62,12 +95,17 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
             decided = "in the null"  # our value lies in the null: no paper-centred bound
         else:
             decided = ""
+        short_of_seeds = False
         for name, b in tiers.items():
-            proj = err * math.sqrt(measured / b)
+            b, seeds = (claim_budgets or {}).get(name, {}).get(key, (b, None))
+            proj = err * math.sqrt(measured / b) if b > 0 else math.inf
             row[f"error_{name}"] = proj
             if not decided and proj <= need:
-                decided = name
-        row["decided_by"] = decided
+                if dof >= 1.0 or (seeds is not None and seeds >= MIN_SEEDS):
+                    decided = name
+                else:
+                    short_of_seeds = True
+        row["decided_by"] = decided or ("needs seeds" if short_of_seeds else "")
         out.append(row)
     return pd.DataFrame(out)
 

@@ -115,8 +115,26 @@ def predicted_claims(df: pd.DataFrame) -> list:
             null=f"prediction off by {PHI_M_USEFUL:g} or more",
             test=test, compute=lambda inp, est=est: est,
             how="predicted (map of bidisperse Maron-Pierce fits at the equivalent delta, zeta) "
-                "minus the case's own fit", key=f"predicted_phi_m_{r.case}"))
+                "minus the case's own fit", key=f"{PREDICTION_KEY}{r.case}"))
     return claims
+
+
+#: claims-table key of the prediction claim of a case (:func:`predicted_claims`)
+PREDICTION_KEY = "predicted_phi_m_"
+
+
+def prediction_key_case(key: str) -> str | None:
+    """The case whose predicted phi_m the claim ``key`` tests, else None."""
+    return key[len(PREDICTION_KEY):] or None if key.startswith(PREDICTION_KEY) else None
+
+
+def case_claims(fits: xr.Dataset, rheology: xr.Dataset, radii: dict) -> list:
+    """The prediction claims of the cases of ``radii`` ({case: radius array [<a>]}) with
+    the map built from ``fits`` and ``rheology`` themselves (the runs of one claim target;
+    :func:`polysusp.analysis.phi_m_map.build_map`)."""
+    from ..analysis.phi_m_map import build_map
+
+    return predicted_claims(predict_cases(fits, build_map(fits, rheology), radii))
 
 
 def read_table(path) -> pd.DataFrame:
