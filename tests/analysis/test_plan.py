@@ -128,3 +128,14 @@ def test_claim_budget_is_the_least_run_point_of_the_groups_naming_it():
     assert plan.claim_budget(cfg, "unplanned") == (0.0, 0)             # tier plans by claims
     plain = {"simulation": cfg["simulation"]}
     assert plan.claim_budget(plain, "r") == (300.0, 1)                 # tier-wide
+
+
+def test_a_claim_measured_on_its_own_groups_projects_onto_the_same_groups_unchanged():
+    table = pd.DataFrame({"claim": ["e"], "key": ["eq"], "verdict": ["inconclusive"],
+                          "error": [0.06], "needed_error": [0.05], "dof": [6.0]})
+    per = {"same": {"eq": (12000.0, 4)}, "twice": {"eq": (24000.0, 4)}}
+    got = plan.plan(table, 1800.0, {"same": 1800.0, "twice": 3600.0}, claim_budgets=per,
+                    measured_budgets={"eq": 12000.0}).set_index("claim")
+    assert got.loc["e", "error_same"] == pytest.approx(0.06)
+    assert got.loc["e", "error_twice"] == pytest.approx(0.06 / math.sqrt(2))
+    assert got.loc["e", "decided_by"] == "twice"

@@ -134,8 +134,9 @@ def _claims_plan(args) -> int:
                  for name, cfg in configs.items()}
     print(f"measured budget {measured:g} particle-strains per (case, phi); "
           + ", ".join(f"{n} {b:g} (x{b / measured:.3g})" for n, b in budgets.items()))
+    own = {k: claim_budget(config, k)[0] for k in keys if k}
     cpu = claims_cpu(config, Path(args.runs), table) if args.runs else None
-    print(format_plan(plan(table, measured, budgets, cpu, per_claim)))
+    print(format_plan(plan(table, measured, budgets, cpu, per_claim, own)))
     return 0
 
 

@@ -65,7 +65,8 @@ def claim_budget(config: dict, key: str) -> tuple[float, int]:
 
 def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
          cpu_seconds: dict[str, float] | None = None,
-         claim_budgets: dict[str, dict[str, tuple[float, int]]] | None = None) -> pd.DataFrame:
+         claim_budgets: dict[str, dict[str, tuple[float, int]]] | None = None,
+         measured_budgets: dict[str, float] | None = None) -> pd.DataFrame:
     """Per claim: verdict, error, needed_error, budget factor, the projected error in each
     tier (column ``error_<tier>``) and the first tier (in the given order) whose projected
     error is at most the needed error (``decided_by``; '' if none; 'not run', 'no error' or
@@ -73,7 +74,8 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
     freedom would be precise enough but no tier gives its points MIN_SEEDS seeds). Tier
     budgets are ``tiers`` ({name: particle-strains}), per claim key overridden by
     ``claim_budgets`` ({name: {key: (particle-strains, seeds)}}, :func:`claim_budget`); a
-    row with dof < 1 needs a tier known to give it MIN_SEEDS seeds. With ``cpu_seconds``
+    row with dof < 1 needs a tier known to give it MIN_SEEDS seeds. ``measured_budgets``
+    ({key: particle-strains}) does the same for the measured tier. With ``cpu_seconds``
     ({claim key: CPU seconds of the runs behind it}, key ``""`` for claims without their own
     runs) also ``cpu_h``: the core-hours that decide it (module docstring)."""
     out = []
@@ -96,9 +98,10 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
         else:
             decided = ""
         short_of_seeds = False
+        m = (measured_budgets or {}).get(key) or measured
         for name, b in tiers.items():
             b, seeds = (claim_budgets or {}).get(name, {}).get(key, (b, None))
-            proj = err * math.sqrt(measured / b) if b > 0 else math.inf
+            proj = err * math.sqrt(m / b) if b > 0 else math.inf
             row[f"error_{name}"] = proj
             if not decided and proj <= need:
                 if dof >= 1.0 or (seeds is not None and seeds >= MIN_SEEDS):
