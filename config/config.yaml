@@ -68,8 +68,8 @@ paper:
 # rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi = 0.6 where a verdict
 # rests on the point (polysusp.stats: one run there can sit in one long-lived state); the
 # monodisperse and near-monodisperse (delta 1.5) runs at N = 400 (4 of its 13 still order into
-# layers there, as about a third did at N = 200; N = 1000, the decide tier's, kept all five
-# such states measured disordered at 3-9x the CPU of N = 400: docs/measurements.md); runs at
+# layers there, as about a third did at N = 200; at N = 1000, the decide tier's, 1 of 8 did,
+# at 3-9x the CPU of N = 400: docs/measurements.md); runs at
 # phi <= 0.54 go on past 4 strain until their error is decidable (at least 8 independent
 # samples, at most 8 strain).
 # Wall time and core-hours: README "Tiers"; each measurement with its command, commit and

@@ -4,8 +4,8 @@
 # config/config.yaml. Every point a verdict at phi >= 0.58 rests on has three seeds or more
 # (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
 # delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
-# into layers, at N = 1000 none of those measured did (docs/measurements.md; the figures and
-# the claims table still flag a layered point). The reductions at phi = 0.6 set N = 200
+# into layers, at N = 1000 one of the eight measured did (mono, phi 0.6; docs/measurements.md;
+# the figures and the claims table flag a layered point). The reductions at phi = 0.6 set N = 200
 # polydisperse runs against that N = 1000 reference; the finite-size group (the central cases at
 # N = 400) measures how far N moves them. Claims of equality are decided at phi = 0.55,
 # where the paper states them too ("for all volume fractions studied") and fluctuations are
