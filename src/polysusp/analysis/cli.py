@@ -110,7 +110,7 @@ TIERS = {"default": ["config/config.yaml"],
 def _claims_plan(args) -> int:
     import pandas as pd
 
-    from .plan import budget, claim_budget, claims_cpu, format_plan, plan
+    from .plan import budget, claim_budgets, claims_cpu, format_plan, plan
 
     if not Path(args.claims).is_file():
         raise UserError(f"claims table {args.claims} does not exist; build it with "
@@ -130,11 +130,10 @@ def _claims_plan(args) -> int:
     configs = {name: _load_configs(files) for name, files in tiers.items()}
     budgets = {name: budget(cfg) for name, cfg in configs.items()}
     keys = [str(k) for k in table["key"]] if "key" in table.columns else []
-    per_claim = {name: {k: claim_budget(cfg, k) for k in keys if k}
-                 for name, cfg in configs.items()}
+    per_claim = {name: claim_budgets(cfg, keys) for name, cfg in configs.items()}
     print(f"measured budget {measured:g} particle-strains per (case, phi); "
           + ", ".join(f"{n} {b:g} (x{b / measured:.3g})" for n, b in budgets.items()))
-    own = {k: claim_budget(config, k)[0] for k in keys if k}
+    own = {k: b for k, (b, _) in claim_budgets(config, keys).items()}
     cpu = claims_cpu(config, Path(args.runs), table) if args.runs else None
     print(format_plan(plan(table, measured, budgets, cpu, per_claim, own)))
     return 0

@@ -43,24 +43,30 @@ def budget(config: dict) -> float:
         sim["seeds"])
 
 
-def claim_budget(config: dict, key: str) -> tuple[float, int]:
+def claim_budget(config: dict, key: str, index: dict | None = None) -> tuple[float, int]:
     """(particle-strains, seeds) of the least-run (case, phi) point among the runs of the
     groups naming claim ``key`` in a tier's config: sum over its seeds of N x (strain cap -
     transient), the cap being ``max_strain`` for precision-targeted runs (an upper bound).
     Without a group naming it: the tier-wide :func:`budget` and ``simulation.seeds`` if the
     tier names no claim at all, else (0, 0): a tier planned by claims does not run the others.
-    """
+    ``index``: the campaign's :func:`job_index`, to expand it once for many keys."""
     named = claim_keys(config)
     if key not in named:
         if named:
             return 0.0, 0
         return budget(config), len(simulation_settings(config)["seeds"])
     points: dict[tuple, list[float]] = {}
-    for j in claim_runs(config, key):
+    for j in claim_runs(config, key, index):
         points.setdefault((j.case, j.phi_str), []).append(
             j.n_particles * (j.strain_cap - j.transient))
     least = min(points.values(), key=sum)
     return float(sum(least)), min(len(v) for v in points.values())
+
+
+def claim_budgets(config: dict, keys) -> dict[str, tuple[float, int]]:
+    """{key: :func:`claim_budget`} for the non-empty ``keys``, the campaign expanded once."""
+    index = job_index(expand_campaign(config))
+    return {k: claim_budget(config, k, index) for k in keys if k}
 
 
 def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],

@@ -84,6 +84,17 @@ def prediction_case(claim: str) -> str | None:
     return m.group(1) if m else None
 
 
+#: claims-table key of the prediction claim of a case (:func:`predicted_claims`)
+PREDICTION_KEY = "predicted_phi_m_"
+
+
+def prediction_key_case(key: str) -> str | None:
+    """The case whose predicted phi_m the claim ``key`` tests, else None."""
+    if not key.startswith(PREDICTION_KEY):
+        return None
+    return key[len(PREDICTION_KEY):] or None
+
+
 #: a prediction that misses the case's own phi_m by this much or more is useless: at
 #: phi/phi_m = 0.95 an error of 0.01 in phi_m moves eta_r = (1 - phi/phi_m)^-2 by about 40 %
 PHI_M_USEFUL = 0.01
@@ -117,15 +128,6 @@ def predicted_claims(df: pd.DataFrame) -> list:
             how="predicted (map of bidisperse Maron-Pierce fits at the equivalent delta, zeta) "
                 "minus the case's own fit", key=f"{PREDICTION_KEY}{r.case}"))
     return claims
-
-
-#: claims-table key of the prediction claim of a case (:func:`predicted_claims`)
-PREDICTION_KEY = "predicted_phi_m_"
-
-
-def prediction_key_case(key: str) -> str | None:
-    """The case whose predicted phi_m the claim ``key`` tests, else None."""
-    return key[len(PREDICTION_KEY):] or None if key.startswith(PREDICTION_KEY) else None
 
 
 def case_claims(fits: xr.Dataset, rheology: xr.Dataset, radii: dict) -> list:
