@@ -4,8 +4,10 @@
 # config/config.yaml. Every point a verdict at phi >= 0.58 rests on has three seeds or more
 # (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
 # delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
-# into layers, at N = 1000 one of the eight measured did (mono, phi 0.6; docs/measurements.md;
-# the figures and the claims table flag a layered point). The reductions at phi = 0.6 set N = 200
+# into layers, at N = 1000 one in eight did (mono, phi 0.6; docs/measurements.md). A layered
+# run is left out of its point's mean (polysusp.analysis.aggregate.averaged_seeds), so the
+# near-monodisperse points at phi >= 0.58 have a fourth seed: one layered run leaves three. The
+# reductions at phi = 0.6 set N = 200
 # polydisperse runs against that N = 1000 reference; the finite-size group (the central cases at
 # N = 400) measures how far N moves them. Claims of equality are decided at phi = 0.55,
 # where the paper states them too ("for all volume fractions studied") and fluctuations are
@@ -26,7 +28,8 @@ campaign:
       mono: true
       n_particles: 1000
       phi: [0.60]
-      strain: 3.0              # the scatter of the 3 seeds is the error
+      seeds: [1, 2, 3, 4]      # a fourth: three disordered seeds if one layers
+      strain: 3.0              # the scatter of the seeds is the error
       claims: &mono_claims [zeta_min_d2, zeta_min_d4, reduction_min_d4, phi_m_mono,
                             phi_m_rises, collapse, reduction_normal_a0.20,
                             reduction_lognormal_a0.30, lognormal_below_normal,
@@ -35,6 +38,7 @@ campaign:
       mono: true
       n_particles: 1000
       phi: [0.58]
+      seeds: [1, 2, 3, 4]
       claims: &curve_claims [phi_m_mono, phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
                              predicted_phi_m_lognormal_a0.30]
     - name: mono_dilute
@@ -107,6 +111,7 @@ campaign:
       bidisperse: {delta: [1.5], zeta: [0.78]}
       n_particles: 1000        # delta 1.5: near-monodisperse
       phi: [0.58]
+      seeds: [1, 2, 3, 4]
       claims: *predicted_claims
     - name: predicted_node_d1.5_dilute
       bidisperse: {delta: [1.5], zeta: [0.78]}

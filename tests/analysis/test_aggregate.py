@@ -147,24 +147,59 @@ def test_correlation_time_is_reported(rheo):
     assert np.isnan(rheo["eta_r_tau"].sel(case="mono", phi=0.54))
 
 
-def test_layer_order_is_post_transient_mean_and_largest_over_seeds(tmp_path):
+def _layered_runs(tmp_path, orders, eta_scale=None) -> list[str]:
+    """Synthetic mono phi = 0.6 run files, one per seed, with post-transient layer order
+    ``orders[seed - 1]`` (50 during the transient) and eta_r scaled by ``eta_scale``."""
     files = []
-    for seed, after in ((1, 10.0), (2, 6.0)):
+    for seed, after in enumerate(orders, start=1):
         p = tmp_path / f"raw/case~mono/phi~0.60/seed~{seed}.nc"
         write_synthetic_run(p, "mono", 0.6, seed, n_particles=10, strain=3.0)
         ds = xr.open_dataset(p).load()
         late = ds["strain"].values >= ds.attrs["transient"] - 1e-9
         ds["layer_order"] = ("time", np.where(late, after, 50.0))  # transient value ignored
+        if eta_scale is not None:
+            ds["eta_r"] = ds["eta_r"] * eta_scale[seed - 1]
         q = tmp_path / f"case~mono/phi~0.60/seed~{seed}.nc"
         q.parent.mkdir(parents=True, exist_ok=True)
         ds.to_netcdf(q)
         files.append(str(q))
-    rheo = ag.build_rheology(files)
-    assert float(rheo["layer_order"].sel(case="mono", phi=0.6)) == pytest.approx(10.0)
+    return files
+
+
+def test_layer_order_is_post_transient_mean_and_largest_over_averaged_seeds(tmp_path):
+    rheo = ag.build_rheology(_layered_runs(tmp_path, (10.0, 12.0)))
+    point = rheo.sel(case="mono", phi=0.6)
+    assert float(point["layer_order"]) == pytest.approx(12.0)  # every run layered: all kept
+    assert point["layer_order_seed"].values.tolist() == pytest.approx([10.0, 12.0])
+    assert int(point["n_layered"]) == 0 and int(point["n_seeds"]) == 2
     assert rheo["layer_order"].attrs["units"] == "1"
-    # run files written before the series existed: NaN, no error
+    assert ag.layered_points(rheo) == [("mono", 0.6, pytest.approx(12.0))]
+    # run files written before the series existed: NaN, no error, nothing left out
     old = ag.build_rheology([str(tmp_path / "raw/case~mono/phi~0.60/seed~1.nc")])
     assert np.isnan(float(old["layer_order"].sel(case="mono", phi=0.6)))
+    assert int(old["n_layered"].sel(case="mono", phi=0.6)) == 0
+
+
+def test_a_layered_run_leaves_the_mean_of_a_point_with_disordered_runs(tmp_path):
+    orders, scale = (12.0, 3.0, 6.0, 2.5), (0.5, 1.0, 1.1, 0.9)  # 6.0: at the threshold
+    files = _layered_runs(tmp_path, orders, scale)
+    rheo = ag.build_rheology(files)
+    point = rheo.sel(case="mono", phi=0.6)
+    seeds = point["eta_r_seed"].values
+    assert np.isfinite(seeds).all()  # the per-seed values keep the layered run
+    assert float(point["eta_r"]) == pytest.approx(seeds[1:].mean())
+    assert float(point["eta_r_err"]) == pytest.approx(seeds[1:].std(ddof=1) / np.sqrt(3))
+    assert float(point["eta_r_dof"]) == 2.0  # three disordered seeds decide at phi 0.6
+    assert int(point["n_seeds"]) == 3 and int(point["n_layered"]) == 1
+    assert float(point["layer_order"]) == pytest.approx(6.0)
+    assert ag.layered_points(rheo) == []
+    # without the layered run the point is the same
+    same = ag.build_rheology(files[1:]).sel(case="mono", phi=0.6)
+    for name in ("eta_r", "eta_r_err", "N2", "Pi_err", "eta_r_dof"):
+        assert float(point[name]) == pytest.approx(float(same[name]), rel=1e-12)
+    # two disordered seeds left: no verdict at phi 0.6
+    two = ag.build_rheology(files[:3]).sel(case="mono", phi=0.6)
+    assert int(two["n_layered"]) == 1 and float(two["eta_r_dof"]) == 0.0
 
 
 def test_rheology_carries_the_layering_threshold_and_the_runs_model(rheo):

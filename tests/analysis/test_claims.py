@@ -362,6 +362,13 @@ def test_reduction_rows_caution_when_the_mono_reference_is_layered(rheo_fits):
     for claim in (name, "eta_r reduction from mono at the zeta minimum, delta=4, phi=0.60"):
         assert "mono reference is layered (S_y = 15)" in by[claim]["criterion"]
     assert by[name]["our_value"] == plain["our_value"]  # value unchanged
+    # disordered mean, one layered run left out of it: said so
+    left_out = layered.assign(layer_order=(("case", "phi"), np.full(order.shape, 4.0)),
+                              n_layered=(("case", "phi"), np.zeros(order.shape, int)))
+    left_out["n_layered"].loc[{"case": "mono", "phi": 0.6}] = 1
+    row = {r["claim"]: r for r in claims.claims_table(left_out, fits)}[name]
+    assert "1 layered run of the mono reference left out of its mean" in row["criterion"]
+    assert "is layered" not in row["criterion"]
 
 
 def test_undecided_rows_say_which_tier_plans_them():

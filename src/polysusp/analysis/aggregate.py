@@ -5,7 +5,9 @@ back to the ``case``/``phi``/``seed`` attributes). Time averages and errors foll
 :mod:`polysusp.stats` (batch means within runs, the scatter of seeds where a point has at
 least :data:`~polysusp.stats.MIN_SEEDS`; at phi >= :data:`SWITCHING_PHI` a point with fewer
 seeds gets 0 degrees of freedom: one run there can sit in one long-lived state that its own
-blocks do not see). Every
+blocks do not see). A point's mean is over its disordered runs: a run that layered (time-averaged
+S_y above :data:`~polysusp.sim.structure.LAYERED`) is left out while the point has disordered
+runs (:func:`averaged_seeds`; ``n_layered`` counts them, the per-seed values keep them). Every
 (case, phi) pair of the grid is present; combinations without runs are NaN with ``mask`` False.
 Stresses in eta0 gammadot, lengths in mean radii (pair maps in small-particle radii).
 """
@@ -209,7 +211,7 @@ def build_rheology(
             if n not in ds:
                 raise UserError(f"run file for {case} phi={phi:.2f} seed={seed} lacks {n}")
             est = time_average(ds[n].values, strain, t)
-            runs_of.setdefault((n, i, j), []).append(est)
+            runs_of.setdefault((n, i, j), []).append((k, est))
             seed_vals[n][i, j, k] = est.mean
             if n in seed_errs:
                 seed_errs[n][i, j, k] = est.err
@@ -228,8 +230,16 @@ def build_rheology(
     err = {n: np.full((nc, npf), np.nan) for n in names}
     dof = {n: np.zeros((nc, npf)) for n in OBSERVABLES}
     nseed = np.zeros((nc, npf), int)
+    nlayered = np.zeros((nc, npf), int)
+    layer_point = np.full((nc, npf), np.nan)
     for (n, i, j), lst in runs_of.items():
-        st = point_estimate(lst, phi_list[j])
+        kept = averaged_seeds([k for k, _ in lst], layer[i, j])
+        st = point_estimate([est for k, est in lst if k in kept], phi_list[j])
+        if n == "eta_r":
+            nlayered[i, j] = len(lst) - len(kept)
+            orders = layer[i, j, sorted(kept)]
+            if np.isfinite(orders).any():
+                layer_point[i, j] = float(np.nanmax(orders))
         mean[n][i, j], err[n][i, j] = st.mean, st.err
         if n in dof:
             dof[n][i, j] = st.dof
@@ -264,13 +274,17 @@ def build_rheology(
         tau_mean = np.nanmean(tau, axis=2)
     data["eta_r_tau"] = _var(tau_mean, ("case", "phi"), "", "strain",
                              "integrated autocorrelation time of eta_r (mean over seeds)")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        layer_max = np.nanmax(layer, axis=2)
-    data["layer_order"] = _var(layer_max, ("case", "phi"), "", "1",
+    data["layer_order"] = _var(layer_point, ("case", "phi"), "", "1",
                                "post-transient mean of the layer structure factor S_y "
-                               "(largest over seeds; polysusp.sim.structure): 2-3 disordered, "
-                               f"> {LAYERED:g} layered; NaN for run files without it")
+                               "(largest over the seeds averaged; polysusp.sim.structure): "
+                               f"2-3 disordered, > {LAYERED:g} layered; NaN for run files "
+                               "without it")
+    data["layer_order_seed"] = _var(layer, ("case", "phi", "seed"), "", "1",
+                                    "post-transient mean of the layer structure factor S_y, "
+                                    "per seed")
+    data["n_layered"] = _var(nlayered, ("case", "phi"), "", "1",
+                             f"runs left out of the point's mean for layering (S_y > "
+                             f"{LAYERED:g}) while disordered runs of it exist")
     for name, long_name in RUN_COST.items():
         data[name] = _var(cost[name], ("case", "phi", "seed"), name, "s", long_name)
     data["mask"] = _var(mask, ("case", "phi"), "", "1", "True where simulated")
@@ -308,6 +322,16 @@ def build_rheology(
                                 [f"{c} phi={p:.2f} seed={s}" for c, p, s in keys])},
     )
     return ds
+
+
+def averaged_seeds(seeds: list[int], order: np.ndarray) -> set[int]:
+    """The seeds (indices into ``order``, the runs' time-averaged layer order S_y) whose runs
+    enter a point's mean: those not layered (S_y <= :data:`~polysusp.sim.structure.LAYERED`,
+    or not recorded). A layered run is another state of the box (shear-induced layers, eta_r
+    lowered), not a sample of the disordered suspension the paper describes; if every run of
+    the point layered, all of them (the point is then layered and flagged as such)."""
+    disordered = {k for k in seeds if not order[k] > LAYERED}
+    return disordered or set(seeds)
 
 
 def point_estimate(runs: list[Estimate], phi: float) -> Estimate:

@@ -228,11 +228,18 @@ def _mono(inp: Inputs) -> tuple[float, float, float]:
 
 
 def _caution(inp: Inputs) -> str:
-    """Note when the mono reference is layered at phi (its eta_r is then lowered)."""
+    """Note when the mono reference is layered at phi (its eta_r is then lowered), or when
+    some of its runs layered and were left out of its mean."""
     mono = select.one_case(inp.rheology, "mono")
-    points = layered_points(inp.rheology, [mono], [inp.phi]) if mono else []
+    if not mono:
+        return ""
+    points = layered_points(inp.rheology, [mono], [inp.phi])
     if points:
         return f"; the {mono} reference is layered (S_y = {points[0][2]:.0f}), its eta_r lowered"
+    left_out = select.n_layered(inp.rheology, mono, inp.phi)
+    if left_out:
+        return (f"; {left_out} layered run{'s' if left_out > 1 else ''} of the {mono} "
+                "reference left out of its mean")
     return ""
 
 

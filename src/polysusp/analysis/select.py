@@ -87,6 +87,17 @@ def point_dof(ds: xr.Dataset, case: str | None, phi: float, quantity: str = "eta
     return float(ds[f"{base}_dof"].sel(case=case, phi=p).values)
 
 
+def n_layered(ds: xr.Dataset, case: str | None, phi: float) -> int:
+    """Runs of one point left out of its mean for layering (``n_layered``); 0 for an absent
+    point or a dataset without the variable."""
+    if "n_layered" not in ds.variables:
+        return 0
+    p = _grid_phi(ds, case, phi)
+    if p is None or not simulated(ds, case, p):
+        return 0
+    return int(ds["n_layered"].sel(case=case, phi=p).values)
+
+
 def cases(ds: xr.Dataset, family: str, repeats: bool = False, **coords) -> list[str]:
     """Cases of ``family`` whose coordinates equal ``coords`` (e.g. ``delta=2``, ``alpha=0.2``,
     ``n_particles=100``; within 1e-6), in dataset order. Finite-size repeats are left out
