@@ -28,8 +28,8 @@ from ..errors import UserError
 from ..files import read_netcdf, write_netcdf
 from ..psd.moments import moments, solid_volume
 from ..sim.structure import LAYERED
-from . import pairdist
 from ..stats import ERROR_METHOD, MIN_SEEDS, Estimate, seed_mean, time_average
+from . import pairdist
 
 OBSERVABLES = ("eta_r", "N1", "N2", "Pi")
 PARTS = ("", "_hyd", "_con")
