@@ -137,6 +137,15 @@ def test_layered_sentence_names_layered_points_or_says_none(layered):
     text = snippets.layered_sentence(rheo)
     assert "mono at phi = 0.6 (S_y = 9)" in text and "bi_d" not in text
     assert "#let layered-sentence = " in snippets.highlights_typ(rheo, synthetic.maron_pierce(rheo))
+    assert "left out" not in text
+    # a layered run left out of a point with disordered runs: named, the point not layered
+    rheo["layer_order"].loc[{"case": "mono"}] = 2.5
+    rheo = rheo.assign(n_layered=(("case", "phi"), np.zeros(order.shape, int)))
+    rheo["n_layered"].loc[{"case": "mono", "phi": 0.6}] = 1
+    text = snippets.layered_sentence(rheo)
+    assert text.startswith("No point of this tier is layered")
+    assert text.endswith("1 layered run (1 of mono at phi = 0.6) is left out of the mean of a "
+                         "point whose other runs stayed disordered.")
 
 
 def test_scorecard_knows_exactly_the_verdicts_of_the_claims():

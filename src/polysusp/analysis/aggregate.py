@@ -365,6 +365,18 @@ def layered_points(rheology: xr.Dataset, cases=None, phis=None) -> list[tuple[st
             and order[i, j] > threshold]
 
 
+def left_out_runs(rheology: xr.Dataset) -> list[tuple[str, float, int]]:
+    """(case, phi, runs) of the points whose mean left out layered runs (``n_layered`` > 0,
+    :func:`averaged_seeds`). Empty for datasets without ``n_layered``."""
+    if "n_layered" not in rheology:
+        return []
+    names = [str(c) for c in rheology["case"].values]
+    phis = np.asarray(rheology["phi"].values, dtype=float)
+    count = np.asarray(rheology["n_layered"].values, dtype=int)
+    return [(c, float(phis[j]), int(count[i, j])) for i, c in enumerate(names)
+            for j in range(phis.size) if count[i, j] > 0]
+
+
 def _group_by_case(run_files: list[str]) -> dict[str, list[tuple[str, xr.Dataset, float]]]:
     out: dict[str, list] = {}
     for p in run_files:

@@ -369,22 +369,33 @@ def error_method_text(attrs) -> str:
 def layered_sentence(rheology: xr.Dataset) -> str:
     """One sentence on shear-induced layering for the paper's discussion: which (case, phi)
     have a time-averaged layer order above the dataset's ``layered_threshold``, that none do,
-    or that the run files predate the measurement."""
-    from ..analysis.aggregate import layered_points, layered_threshold
+    or that the run files predate the measurement; and which points left layered runs out of
+    their means."""
+    from ..analysis.aggregate import layered_points, layered_threshold, left_out_runs
 
     if "layer_order" not in rheology or not np.isfinite(rheology["layer_order"].values).any():
         return ("The run files of this tier predate the layer-order measurement, so shear-"
                 "induced layering is not checked here.")
     points = layered_points(rheology)
     threshold = layered_threshold(rheology)
+    left = left_out_runs(rheology)
+    if left:
+        where = ", ".join(f"{n} of {c} at phi = {p:g}" for c, p, n in left)
+        runs = sum(n for _, _, n in left)
+        tail = (f" {runs} layered run{'s' if runs > 1 else ''} ({where}) "
+                f"{'are' if runs > 1 else 'is'} left out of the mean of a point whose other "
+                "runs stayed disordered.")
+    else:
+        tail = ""
     if not points:
-        return (f"No run of this tier is layered: the time-averaged layer structure factor "
-                f"S_y stays below {threshold:g} everywhere (2-3 when disordered).")
+        lead = ("No point of this tier is layered" if left else "No run of this tier is layered")
+        return (f"{lead}: the time-averaged layer structure factor S_y of the runs averaged "
+                f"stays below {threshold:g} everywhere (2-3 when disordered).{tail}")
     found = select.describe_points(points)
     return (f"Some runs order into layers normal to the velocity gradient under shear (time-"
             f"averaged layer structure factor S_y above {threshold:g}, against 2-3 when "
             f"disordered), which lowers their viscosity: {found}. Statements that use these "
-            f"points as a reference are affected; the figures mark them.")
+            f"points as a reference are affected; the figures mark them.{tail}")
 
 
 def highlights_typ(rheology: xr.Dataset, fits: xr.Dataset) -> str:
