@@ -197,6 +197,37 @@ def test_zeta_min_error_is_calibrated():
     assert np.mean(est) == pytest.approx(0.62, abs=0.02)
 
 
+def test_vertex_fit_on_a_fine_grid_halves_the_scatter_with_a_bounded_bias():
+    """The decide tier's grid (0.35, 0.45-0.75 by 0.05, 0.85, mono ends), ln eta_r with
+    curvature 8 and 5 % noise per point: the window fit's vertex scatters half as much as
+    the three-point parabola's; a strong cubic part (c3 / c2 = 2) shifts it by less than
+    0.02, under half the paper's tolerance of 0.05."""
+    z = np.r_[0.0, 0.35, np.arange(0.45, 0.76, 0.05), 0.85, 1.0]
+    rng = np.random.default_rng(1)
+    for c3, bias in ((0.0, 0.003), (16.0, 0.02)):
+        y = 5.0 + 8.0 * (z - 0.62) ** 2 + c3 * (z - 0.62) ** 3
+        y[[0, -1]] = 6.5
+        noisy = y + 0.05 * rng.standard_normal((4000, z.size))
+        noisy[:, -1] = noisy[:, 0]
+        fit = claims.vertices(z, noisy)
+        three = claims.vertices(z, noisy, window=0.0)
+        assert fit.std() < 0.55 * three.std()
+        assert abs(fit.mean() - 0.62) < bias
+        assert claims.vertices(z, y)[0] == pytest.approx(0.62, abs=bias)  # noise-free
+    # and zeta_min's error is the scatter of its value there
+    cases = ["mono", *(f"c{k}" for k in range(z.size - 2)), "mono"]
+    y = 5.0 + 8.0 * (z - 0.62) ** 2
+    y[[0, -1]] = 6.5
+    est, errs = [], []
+    for _ in range(150):
+        noisy = y + 0.05 * rng.standard_normal(z.size)
+        noisy[-1] = noisy[0]
+        b, e, _, _ = claims.zeta_min(z, np.exp(noisy), 0.05 * np.exp(noisy), cases,
+                                     n_draws=1000)
+        est.append(b), errs.append(e)
+    assert np.mean(errs) == pytest.approx(np.std(est), rel=0.3)
+
+
 def test_zeta_min_error_reaches_a_second_mode():
     """The smoke-tier curve at delta 2 (phi 0.6): lowest at 0.35 with a 3 % error, 0.65 above
     it by 1.5 of its 31 % error. About 7 % of redrawn curves are lowest at 0.65: the 2-sigma

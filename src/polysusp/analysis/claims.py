@@ -14,8 +14,8 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
 
 - reduction ``1 - eta_r / eta_r(mono)``, error from the interval of ln(eta_r / eta_r(mono))
   (:func:`reduction`; first-order for small errors);
-- zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r through the lowest point
-  and its neighbours; the interval is that of the redrawn vertices themselves, each point
+- zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r fitted to the lowest
+  point, its neighbours and the points within 0.15 of it; the interval is that of the redrawn vertices themselves, each point
   drawn from Student t with its degrees of freedom);
 - "equal" claims (small alpha vs mono, polydisperse vs equivalent bidisperse, N repeats):
   the mean over phi of ``ln(a / b)`` (:func:`log_ratio`), null ``|ln(a / b)| >= ln 1.1``;
@@ -122,31 +122,55 @@ def reduction(v, e, vm, em, d=INF, dm=INF) -> tuple[float, float, float]:
     return 1.0 - rho, rho * math.expm1(2.0 * sigma) / 2.0, welch_dof([e / v, em / vm], [d, dm])
 
 
-def vertices(z: np.ndarray, y: np.ndarray) -> np.ndarray:
+#: half-width [zeta] of the window of :func:`vertices`: the grid points within it of the
+#: lowest point join the parabola fit (on the paper's 0.15-0.2 grid: the lowest point and its
+#: neighbours, on a 0.05 grid up to seven points)
+VERTEX_WINDOW = 0.15
+
+
+def vertices(z: np.ndarray, y: np.ndarray, w: np.ndarray | None = None,
+             window: float = VERTEX_WINDOW) -> np.ndarray:
     """zeta of the minimum of each row of ``y`` (curves over ``z``, sorted): ``z[i]`` when the
-    lowest point i is an end (no interior minimum), else the vertex of the parabola through
-    it and its neighbours (clipped to them; ``z[i]`` for a flat triple)."""
+    lowest point i is an end (no interior minimum), else the vertex of the parabola fitted by
+    weighted least squares (weights ``w``, one per grid point; equal if not given) to point i,
+    its neighbours and every other point within ``window`` of z[i], clipped to the points
+    fitted (``z[i]`` where the fit opens downwards). With three points it is the parabola
+    through them. On a fine grid the extra points cut the noise of the vertex (seven points
+    0.05 apart: half the scatter of three); a cubic part c3 (z - z0)^3 of a curve
+    c2 (z - z0)^2 shifts it by about -(c3 / 2 c2) m4 / m2, m_k the k-th moment of the fitted
+    points about z0: -0.009 c3/c2 for seven points 0.05 apart, -0.001 c3/c2 for three
+    (tests/analysis/test_claims.py)."""
     z = np.asarray(z, dtype=float)
     y = np.atleast_2d(np.asarray(y, dtype=float))
-    i = np.argmin(y, axis=1)
-    j = np.clip(i, 1, z.size - 2)
-    rows = np.arange(y.shape[0])
-    z0, z1, z2 = z[j - 1], z[j], z[j + 1]
-    y0, y1, y2 = y[rows, j - 1], y[rows, j], y[rows, j + 1]
-    num = (z1 - z0) ** 2 * (y1 - y2) - (z1 - z2) ** 2 * (y1 - y0)
-    den = (z1 - z0) * (y1 - y2) - (z1 - z2) * (y1 - y0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        v = np.where(den != 0, z1 - 0.5 * num / den, z1)
-    v = np.clip(v, z0, z2)
-    return np.where((i == 0) | (i == z.size - 1), z[i], v)
+    w = np.ones(z.size) if w is None else np.asarray(w, dtype=float)
+    low = np.argmin(y, axis=1)
+    out = z[low].astype(float)
+    for i in np.unique(low):
+        if i == 0 or i == z.size - 1:
+            continue
+        rows = low == i
+        pts = np.flatnonzero((np.abs(z - z[i]) <= window + 1e-9)
+                             | (np.abs(np.arange(z.size) - i) <= 1))
+        x = z[pts] - z[i]
+        sw = np.sqrt(w[pts])
+        design = np.stack([np.ones_like(x), x, x * x], axis=1) * sw[:, None]
+        coef = np.linalg.lstsq(design, (y[rows][:, pts] * sw).T, rcond=None)[0]
+        b, c = coef[1], coef[2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            v = np.where(c > 0, z[i] - 0.5 * b / c, z[i])
+        out[rows] = np.clip(v, z[pts].min(), z[pts].max())
+    return out
 
 
 def zeta_min(z, v, e, cases=None, n_draws: int = 4000, seed: int = 0, dof=None
              ) -> tuple[float, float, float, tuple[float, float]]:
     """zeta of the eta_r minimum, its error, degrees of freedom and interval.
 
-    Value: :func:`vertices` of ln eta_r (parabola through the lowest point and its
-    neighbours; the lowest point itself when it is an end, zeta = 0 or 1: no minimum inside).
+    Value: :func:`vertices` of ln eta_r (parabola fitted to the lowest point, its neighbours
+    and the points within :data:`VERTEX_WINDOW` of it, unweighted: the grid points have
+    equal budgets, and weights from errors of three seeds, themselves uncertain by about
+    50 %, would add noise; the lowest point itself when it is an end, zeta = 0 or 1: no
+    minimum inside).
     Interval: the same estimate over ``n_draws`` curves with ln eta_r drawn from
     ln v + (e / v) T, T Student t with the point's degrees of freedom ``dof`` (normal where
     not given), one draw per case (``cases``: the mono point closing both ends is one
@@ -163,8 +187,8 @@ def zeta_min(z, v, e, cases=None, n_draws: int = 4000, seed: int = 0, dof=None
     cases = np.arange(z.size).astype(str) if cases is None else np.asarray(cases).astype(str)
     _, first, inv = np.unique(cases, return_index=True, return_inverse=True)
     y = np.log(v)
-    best = float(vertices(z, y)[0])
     rel = np.where(np.isfinite(e), e, 0.0) / v
+    best = float(vertices(z, y)[0])
     rng = np.random.default_rng(seed)
     dcase = d[first]
     noise = np.stack([rng.standard_normal(n_draws) if not np.isfinite(k) or k < 1
@@ -454,7 +478,8 @@ def delta_claims(deltas, zeta_phi_m: float = 0.65) -> list[Claim]:
         *(Claim(f"zeta at the eta_r minimum, delta={d:g}, phi={{phi:.2f}}", "0.65-0.70",
                 "minimum at zeta <= 0.5 (the paper's marked line) or none inside (0, 1)",
                 zmin, partial(zeta_of_minimum, delta=d),
-                "parabola vertex in ln eta_r, interval of redrawn vertices; tolerance 0.05",
+                "vertex of the parabola in ln eta_r fitted within 0.15 of the lowest point, "
+                "interval of redrawn vertices; tolerance 0.05",
                 key=f"zeta_min_d{d:g}")
           for d in deltas),
         Claim(f"minimum eta_r falls with delta ({ds}), phi={{phi:.2f}}",
