@@ -94,12 +94,12 @@ simulation:
 
 campaign:
   groups:
-    - name: mono_reference   # the reference of every reduction and of phi_m (3 seeds at 0.6)
+    - name: mono_reference   # the reference of every reduction and of phi_m
       mono: true
       n_particles: 400
       phi: [0.60]
-      seeds: [1, 2, 3]
-      strain: 3.0            # the scatter of the 3 seeds is the error, not each run's length
+      seeds: [1, 2, 3, 4]    # a layered run leaves the mean: 4 seeds keep 3 if one layers
+      strain: 3.0            # the scatter of the seeds is the error, not each run's length
     - name: mono_curve       # the rest of the monodisperse curve (Maron-Pierce, collapse)
       mono: true
       n_particles: 400
@@ -117,7 +117,7 @@ campaign:
     - name: decisions_d4_minimum
       bidisperse: {delta: [4], zeta: [0.35, 0.50]}
       phi: [0.60]
-      seeds: [1, 2, 3]
+      seeds: [1, 2, 3, 4]    # seed 2 of zeta 0.35 layers (S_y 7.8): 4 keep 3
     - name: collapse         # eta_r vs phi and phi/phi_m at zeta = 0.65 (with the two above)
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
       phi: [0.58]
