@@ -4,10 +4,10 @@
 # config/config.yaml. Every point a verdict at phi >= 0.58 rests on has three seeds or more
 # (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
 # delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
-# into layers, at N = 1000 one in eight did (mono, phi 0.6; docs/measurements.md). A layered
-# run is left out of its point's mean (polysusp.analysis.aggregate.averaged_seeds), so the
-# near-monodisperse points at phi >= 0.58 have a fourth seed: one layered run leaves three. The
-# reductions at phi = 0.6 set N = 200
+# into layers; at N = 1000 the monodisperse box still does at phi >= 0.58 (3 of its first 8
+# runs there, 2 of 4 at phi 0.6; docs/measurements.md). A layered run is left out of its
+# point's mean (polysusp.analysis.aggregate.averaged_seeds), so the near-monodisperse points at
+# phi >= 0.58 have a fourth seed, and the mono reference at phi 0.6 seven. The reductions at phi = 0.6 set N = 200
 # polydisperse runs against that N = 1000 reference; the finite-size group (the central cases at
 # N = 400) measures how far N moves them. Claims of equality are decided at phi = 0.55,
 # where the paper states them too ("for all volume fractions studied") and fluctuations are
@@ -28,7 +28,7 @@ campaign:
       mono: true
       n_particles: 1000
       phi: [0.60]
-      seeds: [1, 2, 3, 4]      # a fourth: three disordered seeds if one layers
+      seeds: [1, 2, 3, 4, 5, 6, 7]   # half layer here: seven for three disordered
       strain: 3.0              # the scatter of the seeds is the error
       claims: &mono_claims [zeta_min_d2, zeta_min_d4, reduction_min_d4, phi_m_mono,
                             phi_m_rises, collapse, reduction_normal_a0.20,
