@@ -232,22 +232,25 @@ def build_rheology(
     nseed = np.zeros((nc, npf), int)
     nlayered = np.zeros((nc, npf), int)
     layer_point = np.full((nc, npf), np.nan)
+    seeds_of: dict[tuple[int, int], list[int]] = {}
+    for case, phi, seed in keys:
+        seeds_of.setdefault((ci[case], pi[phi]), []).append(si[seed])
+    kept = {ij: averaged_seeds(seeds, layer[ij]) for ij, seeds in seeds_of.items()}
+    for (i, j), seeds in seeds_of.items():
+        nlayered[i, j] = len(seeds) - len(kept[i, j])
+        orders = layer[i, j, sorted(kept[i, j])]
+        if np.isfinite(orders).any():
+            layer_point[i, j] = float(np.nanmax(orders))
     for (n, i, j), lst in runs_of.items():
-        kept = averaged_seeds([k for k, _ in lst], layer[i, j])
-        st = point_estimate([est for k, est in lst if k in kept], phi_list[j])
-        if n == "eta_r":
-            nlayered[i, j] = len(lst) - len(kept)
-            orders = layer[i, j, sorted(kept)]
-            if np.isfinite(orders).any():
-                layer_point[i, j] = float(np.nanmax(orders))
+        st = point_estimate([est for k, est in lst if k in kept[i, j]], phi_list[j])
         mean[n][i, j], err[n][i, j] = st.mean, st.err
         if n in dof:
             dof[n][i, j] = st.dof
         if n == "eta_r":
             nseed[i, j] = st.n_seeds
     mask = np.zeros((nc, npf), bool)
-    for case, phi, _ in keys:
-        mask[ci[case], pi[phi]] = True
+    for i, j in seeds_of:
+        mask[i, j] = True
 
     data = {}
     for o in OBSERVABLES:
@@ -327,9 +330,9 @@ def build_rheology(
 def averaged_seeds(seeds: list[int], order: np.ndarray) -> set[int]:
     """The seeds (indices into ``order``, the runs' time-averaged layer order S_y) whose runs
     enter a point's mean: those not layered (S_y <= :data:`~polysusp.sim.structure.LAYERED`,
-    or not recorded). A layered run is another state of the box (shear-induced layers, eta_r
-    lowered), not a sample of the disordered suspension the paper describes; if every run of
-    the point layered, all of them (the point is then layered and flagged as such)."""
+    or not recorded). A layered run is another state of the box (shear-induced layers), not a
+    sample of the disordered suspension the paper describes; if every run of the point
+    layered, all of them (the point is then layered and flagged as such)."""
     disordered = {k for k in seeds if not order[k] > LAYERED}
     return disordered or set(seeds)
 

@@ -15,8 +15,8 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
 - reduction ``1 - eta_r / eta_r(mono)``, error from the interval of ln(eta_r / eta_r(mono))
   (:func:`reduction`; first-order for small errors);
 - zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r fitted to the lowest
-  point, its neighbours and the points within 0.15 of it; the interval is that of the redrawn vertices themselves, each point
-  drawn from Student t with its degrees of freedom);
+  point, its neighbours and the points within 0.15 of it; the interval is that of the
+  redrawn vertices themselves, each point drawn from Student t with its degrees of freedom);
 - "equal" claims (small alpha vs mono, polydisperse vs equivalent bidisperse, N repeats):
   the mean over phi of ``ln(a / b)`` (:func:`log_ratio`), null ``|ln(a / b)| >= ln 1.1``;
 - orderings: the step between neighbours with the smallest step / error, with its error;
@@ -128,21 +128,18 @@ def reduction(v, e, vm, em, d=INF, dm=INF) -> tuple[float, float, float]:
 VERTEX_WINDOW = 0.15
 
 
-def vertices(z: np.ndarray, y: np.ndarray, w: np.ndarray | None = None,
-             window: float = VERTEX_WINDOW) -> np.ndarray:
+def vertices(z: np.ndarray, y: np.ndarray, window: float = VERTEX_WINDOW) -> np.ndarray:
     """zeta of the minimum of each row of ``y`` (curves over ``z``, sorted): ``z[i]`` when the
     lowest point i is an end (no interior minimum), else the vertex of the parabola fitted by
-    weighted least squares (weights ``w``, one per grid point; equal if not given) to point i,
-    its neighbours and every other point within ``window`` of z[i], clipped to the points
-    fitted (``z[i]`` where the fit opens downwards). With three points it is the parabola
-    through them. On a fine grid the extra points cut the noise of the vertex (seven points
+    least squares to point i, its neighbours and every other point within ``window`` of
+    z[i], clipped to the points fitted (``z[i]`` where the fit opens downwards). With three
+    points it is the parabola through them. On a fine grid the extra points cut the noise of the vertex (seven points
     0.05 apart: half the scatter of three); a cubic part c3 (z - z0)^3 of a curve
     c2 (z - z0)^2 shifts it by about -(c3 / 2 c2) m4 / m2, m_k the k-th moment of the fitted
     points about z0: -0.009 c3/c2 for seven points 0.05 apart, -0.001 c3/c2 for three
     (tests/analysis/test_claims.py)."""
     z = np.asarray(z, dtype=float)
     y = np.atleast_2d(np.asarray(y, dtype=float))
-    w = np.ones(z.size) if w is None else np.asarray(w, dtype=float)
     low = np.argmin(y, axis=1)
     out = z[low].astype(float)
     for i in np.unique(low):
@@ -152,9 +149,8 @@ def vertices(z: np.ndarray, y: np.ndarray, w: np.ndarray | None = None,
         pts = np.flatnonzero((np.abs(z - z[i]) <= window + 1e-9)
                              | (np.abs(np.arange(z.size) - i) <= 1))
         x = z[pts] - z[i]
-        sw = np.sqrt(w[pts])
-        design = np.stack([np.ones_like(x), x, x * x], axis=1) * sw[:, None]
-        coef = np.linalg.lstsq(design, (y[rows][:, pts] * sw).T, rcond=None)[0]
+        design = np.stack([np.ones_like(x), x, x * x], axis=1)
+        coef = np.linalg.lstsq(design, y[rows][:, pts].T, rcond=None)[0]
         b, c = coef[1], coef[2]
         with np.errstate(divide="ignore", invalid="ignore"):
             v = np.where(c > 0, z[i] - 0.5 * b / c, z[i])
@@ -187,8 +183,8 @@ def zeta_min(z, v, e, cases=None, n_draws: int = 4000, seed: int = 0, dof=None
     cases = np.arange(z.size).astype(str) if cases is None else np.asarray(cases).astype(str)
     _, first, inv = np.unique(cases, return_index=True, return_inverse=True)
     y = np.log(v)
-    rel = np.where(np.isfinite(e), e, 0.0) / v
     best = float(vertices(z, y)[0])
+    rel = np.where(np.isfinite(e), e, 0.0) / v
     rng = np.random.default_rng(seed)
     dcase = d[first]
     noise = np.stack([rng.standard_normal(n_draws) if not np.isfinite(k) or k < 1
