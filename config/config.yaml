@@ -66,12 +66,13 @@ paper:
 # Default tier: what an hour and a half on 2 cores can decide, and every figure drawn from it
 # (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
 # rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi = 0.6 where a verdict
-# rests on the point (polysusp.stats: one run there can sit in one long-lived state); the
-# monodisperse and near-monodisperse (delta 1.5) runs at N = 400 (4 of its 13 still order into
-# layers there, as about a third did at N = 200; at N = 1000, the decide tier's, 1 of 8 did,
-# at 3-9x the CPU of N = 400: docs/measurements.md); runs at
-# phi <= 0.54 go on past 4 strain until their error is decidable (at least 8 independent
-# samples, at most 8 strain).
+# rests on the point (polysusp.stats: one run there can sit in one long-lived state). The
+# monodisperse runs at N = 400 with 2 seeds or more: at N = 400 about a third of them order
+# into layers, and a layered run leaves its point's mean (README, "Layering"); N = 1000 costs
+# 3-9x more and still layers at phi >= 0.58 (docs/measurements.md). The phi_m map of
+# `polysusp predict` comes from mono and delta 2, 3, 4 at zeta 0.65; its near-monodisperse
+# nodes (delta 1.5) are the decide tier's. Runs at phi <= 0.54 go on past 4 strain until their
+# error is decidable (at least 8 independent samples, at most 8 strain).
 # Wall time and core-hours: README "Tiers"; each measurement with its command, commit and
 # machine: docs/measurements.md. The scheduler cost model below is fitted to measured
 # default-tier runs (benchmarks/fit_cost_model.py): it bounds the median phi = 0.6 run and
@@ -104,10 +105,12 @@ campaign:
       mono: true
       n_particles: 400
       phi: [0.58]
+      seeds: [1, 2]          # seed 1 layers (S_y 8.5): a second seed keeps the point disordered
     - name: mono_dilute
       mono: true
       n_particles: 400
       phi: [0.45, 0.50, 0.54]
+      seeds: [1, 2]          # as mono_curve (seed 1 at 0.50 layers, S_y 7.4)
       target_error: 0.05
       max_strain: 8.0
     - name: decisions        # phi_m rising with delta, the collapse, the delta = 4 minimum
@@ -155,12 +158,6 @@ campaign:
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.20, 0.30]}
       phi: [0.50]
-      target_error: 0.05
-      max_strain: 8.0
-    - name: phi_m_map        # the phi_m map of `polysusp predict` between mono and delta = 2
-      bidisperse: {delta: [1.5], zeta: [0.35, 0.65, 0.85]}
-      n_particles: 400
-      phi: [0.45, 0.50, 0.54]
       target_error: 0.05
       max_strain: 8.0
   particle_stress: {phi: 0.60}          # per-particle stress figure
