@@ -22,8 +22,9 @@ the script prints, per case, the mean of d over the pairs relative to the mean o
 defaults, its standard error (pairs - 1 dof; pairs from one mother are one window apart, and
 the windows' state memory is shorter than that), the same over the first and second half of
 each window (a drift of the paired difference, i.e. a structural bias, would make the second
-half differ), and the CPU seconds per strain of each arm. ``--json`` keeps the window means,
-``--from-json`` re-summarises saved runs.
+half differ), and the CPU seconds per strain of each arm. ``--json`` keeps the window means
+(rewritten after every mother run, so a stopped campaign keeps what it made), ``--from-json``
+re-summarises saved runs.
 
 Usage: python validation/paired_schemes.py [--cases mono_0.60,bi_d4_z0.65_0.60,...]
        [--n 250] [--seeds 1,2] [--pairs 5] [--window 1] [--transient 1] [--arms lfdem,kn2]
@@ -36,8 +37,9 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import os
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import replace
 
 import numpy as np
@@ -206,14 +208,18 @@ def main():
               "arms": args.arms.split(",")}
              for case in args.cases.split(",") for seed in args.seeds.split(",")]
     t0 = time.time()
+    runs = []
     with ProcessPoolExecutor(args.jobs) as pool:
-        runs = list(pool.map(mother, tasks))
+        for done in as_completed([pool.submit(mother, t) for t in tasks]):
+            runs.append(done.result())
+            if args.json:  # after every mother run, so that a stopped campaign keeps its pairs
+                tmp = args.json + ".tmp"
+                with open(tmp, "w") as f:
+                    json.dump(runs, f, indent=1)
+                os.replace(tmp, args.json)
     cpu = sum(r["transient_cpu"] + sum(p[k] for p in r["pairs"] for k in p if k.endswith("_cpu"))
               for r in runs)
     print(f"wall {time.time() - t0:.0f} s, CPU of the runs {cpu:.0f} s")
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump(runs, f, indent=1)
     report(runs)
 
 
