@@ -15,7 +15,9 @@ arm of that pair, and from the same state each other arm runs one window:
   tolerance 1e-6, no reduction) at the same kn;
 * ``kn2``: the defaults at twice the tuned kn and kt (the rigid-limit check);
 * ``restart``: the defaults themselves, rebuilt from the state (a control: it must follow the
-  mother run, so its difference is 0 to rounding).
+  mother run, so its difference is 0 to rounding);
+* ``SETTING=VALUE[+SETTING=VALUE]``: the defaults with ModelParams settings changed, a CPU
+  lever under test (e.g. ``disp_max=0.004``).
 
 Per pair and quantity q (eta_r, N1, N2, Pi) the window means give d = q_arm - q_defaults;
 the script prints, per case, the mean of d over the pairs relative to the mean of q under the
@@ -35,6 +37,7 @@ A case is ``<case name>_<phi>`` with the case grammar of :mod:`polysusp.case`.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import itertools
 import json
 import os
@@ -65,7 +68,20 @@ def arm_params(arm: str, tuned: ModelParams) -> ModelParams:
         return replace(tuned, **LFDEM_SCHEME)
     if arm == "kn2":
         return replace(tuned, kn=2.0 * tuned.kn, kt=2.0 * tuned.kt)
-    raise SystemExit(f"unknown arm {arm!r}; use lfdem, kn2 or restart")
+    if "=" in arm:  # a lever under test: the defaults with settings changed, disp_max=4e-3+...
+        fields = {f.name: f.type for f in dataclasses.fields(ModelParams)}
+        change = {}
+        for item in arm.split("+"):
+            key, _, value = item.partition("=")
+            if key not in fields or key in ("kn", "kt"):
+                raise SystemExit(f"arm {arm!r}: {key!r} is not a ModelParams setting to vary")
+            kind = type(getattr(tuned, key))
+            try:
+                change[key] = kind(value)
+            except ValueError:
+                raise SystemExit(f"arm {arm!r}: {value!r} is not a {kind.__name__}") from None
+        return replace(tuned, **change)
+    raise SystemExit(f"unknown arm {arm!r}; use lfdem, kn2, restart or SETTING=VALUE[+...]")
 
 
 def window_means(eng: Engine, window: float) -> tuple[dict, float]:
@@ -203,6 +219,8 @@ def main():
                 runs += json.load(f)
         report(runs)
         return
+    for arm in args.arms.split(","):
+        arm_params(arm, ModelParams())  # a wrong arm stops here, not after the transients
     tasks = [{"case": case, "seed": int(seed), "n": args.n, "pairs": args.pairs,
               "window": args.window, "transient": args.transient,
               "arms": args.arms.split(",")}
