@@ -40,6 +40,19 @@ def test_plan_projects_and_picks_the_first_tier():
     assert "x16" in text and text.count("\n") == 6
 
 
+def test_plan_uses_the_error_that_decides_our_value():
+    # the decide tier's zeta_min for delta 2: 0.545 +- 0.054 with needed_error 0.075 (centred
+    # on the paper) is still inconclusive; from our value it needs 0.0275, 3.9 x the budget
+    table = pd.DataFrame({"claim": ["zeta", "old"], "verdict": ["inconclusive"] * 2,
+                          "error": [0.054, 0.054], "needed_error": [0.075, 0.075],
+                          "decision_error": [0.0275, math.nan]})
+    got = plan.plan(table, 100.0, {"x2": 200.0, "x4": 400.0}).set_index("claim")
+    assert got.loc["zeta", "needed_error"] == pytest.approx(0.0275)
+    assert got.loc["zeta", "factor"] == pytest.approx((0.054 / 0.0275) ** 2)
+    assert got.loc["zeta", "decided_by"] == "x4"
+    assert got.loc["old", "decided_by"] == "x2"      # without it: the paper-centred error
+
+
 def test_claims_plan_command(tmp_path, capsys, monkeypatch):
     pd.DataFrame({"claim": ["zeta"], "verdict": ["inconclusive"], "error": [0.17],
                   "needed_error": [0.075]}).to_csv(tmp_path / "c.csv", index=False)

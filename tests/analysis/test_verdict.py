@@ -66,6 +66,28 @@ def test_needed_error():
     assert ZETA.verdict(0.65, 1.001 * e) == "inconclusive"
 
 
+@pytest.mark.parametrize("test, value, want", [
+    (ZETA, 0.545, "contradicted"),   # the decide tier's delta 2 vertex: 0.055 below 0.60
+    (ZETA, 0.66, "reproduced"),      # inside the paper range: 0.16 above the null
+    (REDUCTION, 0.30, "reproduced"),  # 0.30 from the null, 0.10 from the widened 0.40
+    (EQUAL, -0.03, "reproduced"),   # 0.07 from the null, 0.03 from 0
+    (EQUAL, 0.3, "contradicted"),    # in the null: only a contradiction can decide it
+])
+def test_decision_error_is_where_our_value_is_just_decided(test, value, want):
+    e = test.decision_error(value)
+    assert test.verdict(value, 0.999 * e) == want
+    assert test.verdict(value, 1.001 * e) == "inconclusive"
+
+
+def test_decision_error_without_a_value_or_a_gap_is_nan():
+    assert math.isnan(ZETA.decision_error(math.nan))
+    touching = Criterion((0.0, INF), ((-INF, 0.0),))
+    assert math.isnan(touching.decision_error(0.0))
+    # centred on the paper's value it is the needed error
+    assert ZETA.decision_error(0.675) == pytest.approx((0.675 - 0.5) / 2)
+    assert EQUAL.decision_error(0.0) == pytest.approx(EQUAL.needed_error())
+
+
 def test_bad_tests_refused():
     with pytest.raises(ValueError):
         Criterion((0.7, 0.6), ())

@@ -24,7 +24,9 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
   noise (:func:`collapse_excess`).
 
 Columns: :data:`COLUMNS`. ``needed_error`` is the error at which the claim could be decided
-(:meth:`~polysusp.analysis.verdict.Criterion.needed_error`); ``planned_in``, for a row
+were our value the paper's (:meth:`~polysusp.analysis.verdict.Criterion.needed_error`),
+``decision_error`` the error at which our value would be decided either way
+(:meth:`~polysusp.analysis.verdict.Criterion.decision_error`); ``planned_in``, for a row
 not decided (inconclusive or not run), the tier whose campaign names the claim and its
 per-claim target (:func:`planned_in`), or :data:`NOT_PLANNED`.
 """
@@ -47,7 +49,7 @@ from .aggregate import layered_points
 from .verdict import INF, VERDICTS, Criterion
 
 COLUMNS = ("key", "claim", "paper_value", "null", "our_value", "error", "dof", "verdict",
-           "needed_error", "criterion", "planned_in")
+           "needed_error", "decision_error", "criterion", "planned_in")
 
 #: relative difference that counts as "different" in the claims of equality: the tolerance
 #: the scorecard grants the paper's stated reductions (~0.50, ~0.75)
@@ -107,7 +109,8 @@ class Claim:
                 "paper_value": self.paper_value,
                 "null": self.null, "our_value": value, "error": error, "dof": float(est.dof),
                 "verdict": self.test.verdict(value, error, est.dof, est.interval),
-                "needed_error": self.test.needed_error(value), "criterion": criterion}
+                "needed_error": self.test.needed_error(value),
+                "decision_error": self.test.decision_error(value), "criterion": criterion}
 
 
 # -- quantities --------------------------------------------------------------------------
@@ -581,7 +584,8 @@ def write_claims(rows: list[dict], csv_path: str, tex_path: str) -> None:
     w.writeheader()
     for r in rows:
         w.writerow({**r, "our_value": f"{r['our_value']:.4g}", "error": f"{r['error']:.2g}",
-                    "needed_error": f"{r['needed_error']:.2g}"})
+                    "needed_error": f"{r['needed_error']:.2g}",
+                    "decision_error": f"{r.get('decision_error', math.nan):.2g}"})
     write_text(csv_path, buf.getvalue())
     write_text(tex_path, claims_tex(rows))
 

@@ -7,8 +7,11 @@ Projection (an assumption, not a measurement): standard errors of time averages 
 intensive stresses scale as ``budget^-1/2`` (fluctuations ~ N^-1/2, averages over
 uncorrelated strain windows and seeds), so ``error_tier = error * sqrt(budget_measured /
 budget_tier)``. Systematic shifts (layering, finite-N bias, short transients) are not
-projected. A row is decidable by a tier when its projected error is at most
-``needed_error``; ``factor = (error / needed_error)^2`` is the budget multiple it needs.
+projected. A row is decidable by a tier when its projected error is at most the
+error that decides it: ``decision_error`` (centred on our value: if the value stayed, the
+interval would then exclude the paper range or every null range), or ``needed_error``
+(centred on the paper's value) for a table without it or a row without a value;
+``factor = (error / needed)^2`` is the budget multiple it needs.
 A tier that names a claim in its groups (key ``claims``) is budgeted on that claim's runs:
 the least-run (case, phi) point of those groups (:func:`claim_budget`). A row with fewer
 than one degree of freedom (a point it rests on has too few seeds at phi >= 0.58,
@@ -69,6 +72,14 @@ def claim_budgets(config: dict, keys) -> dict[str, tuple[float, int]]:
     return {k: claim_budget(config, k, index) for k in keys if k}
 
 
+def _float(x) -> float:
+    """A cell as a float; NaN for a missing or empty one."""
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        return math.nan
+
+
 def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
          cpu_seconds: dict[str, float] | None = None,
          claim_budgets: dict[str, dict[str, tuple[float, int]]] | None = None,
@@ -87,6 +98,8 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
     out = []
     for _, r in claims.iterrows():
         err, need = float(r["error"]), float(r["needed_error"])
+        if math.isfinite(_float(r.get("decision_error"))):
+            need = _float(r.get("decision_error"))
         key = str(r.get("key", "") or "")
         dof = float(r["dof"]) if "dof" in r and str(r["dof"]) not in ("", "nan") else math.inf
         factor = (err / need) ** 2 if need > 0 else math.nan

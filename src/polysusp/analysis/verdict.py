@@ -19,7 +19,9 @@ range), ``reproduced`` (it meets the widened paper range and misses every null r
 ``needed_error`` is the error at which an interval centred on the paper's value would miss
 the null: half the gap between the (unwidened) paper range and the nearest null range. Where
 the two touch (orderings, thresholds) the gap is taken from ``size`` (a magnitude the paper
-implies) or, without one, from our value; NaN if that lies in the null.
+implies) or, without one, from our value; NaN if that lies in the null. ``decision_error`` is
+the same centred on our value: the error at which the measured value, if it stayed, would be
+decided either way (what a plan from measured errors needs).
 """
 
 from __future__ import annotations
@@ -91,6 +93,18 @@ class Criterion:
             if not _finite(ref):
                 return math.nan
             gap = min(_gap(ref, ref, n) for n in self.null)
+        return gap / 2.0 if gap > 0.0 else math.nan
+
+    def decision_error(self, value: float) -> float:
+        """Largest error at which an interval centred on *our* value would decide the claim:
+        half the larger of its distance to the widened paper range (below it: contradicted)
+        and to the nearest null range (below it: reproduced, the interval then also meets the
+        paper range); NaN without a value or where both distances are 0."""
+        if not _finite(value):
+            return math.nan
+        to_paper = _gap(value, value, (self.paper[0] - self.tol, self.paper[1] + self.tol))
+        to_null = min((_gap(value, value, n) for n in self.null), default=0.0)
+        gap = max(to_paper, to_null)
         return gap / 2.0 if gap > 0.0 else math.nan
 
     def describe(self) -> str:
