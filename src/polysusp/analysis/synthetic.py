@@ -440,6 +440,7 @@ def claims():
             "dof": [float("inf"), 12.0, 2.0, 0.0],
             "verdict": ["reproduced", "contradicted", "inconclusive", "not run"],
             "needed_error": [0.15, 0.008, 0.25, float("nan")],
+            "decision_error": [0.08, 0.02, 0.2, float("nan")],
             "criterion": ["synthetic"] * 4,
             "planned_in": ["", "", "decide tier (target claim_reduction_normal_a0.20)",
                            "no tier"],
