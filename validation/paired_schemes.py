@@ -40,7 +40,6 @@ import argparse
 import dataclasses
 import itertools
 import json
-import os
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import replace
@@ -49,6 +48,7 @@ import numpy as np
 from common import sampled_run
 
 from polysusp.api import case_radii
+from polysusp.files import write_text
 from polysusp.sim.engine import Engine
 from polysusp.sim.initial import random_configuration
 from polysusp.sim.params import LFDEM_SCHEME, ModelParams
@@ -69,7 +69,7 @@ def arm_params(arm: str, tuned: ModelParams) -> ModelParams:
     if arm == "kn2":
         return replace(tuned, kn=2.0 * tuned.kn, kt=2.0 * tuned.kt)
     if "=" in arm:  # a lever under test: the defaults with settings changed, disp_max=4e-3+...
-        fields = {f.name: f.type for f in dataclasses.fields(ModelParams)}
+        fields = {f.name for f in dataclasses.fields(ModelParams)}
         change = {}
         for item in arm.split("+"):
             key, _, value = item.partition("=")
@@ -231,10 +231,7 @@ def main():
         for done in as_completed([pool.submit(mother, t) for t in tasks]):
             runs.append(done.result())
             if args.json:  # after every mother run, so that a stopped campaign keeps its pairs
-                tmp = args.json + ".tmp"
-                with open(tmp, "w") as f:
-                    json.dump(runs, f, indent=1)
-                os.replace(tmp, args.json)
+                write_text(args.json, json.dumps(runs, indent=1))
     cpu = sum(r["transient_cpu"] + sum(p[k] for p in r["pairs"] for k in p if k.endswith("_cpu"))
               for r in runs)
     print(f"wall {time.time() - t0:.0f} s, CPU of the runs {cpu:.0f} s")

@@ -585,7 +585,7 @@ def write_claims(rows: list[dict], csv_path: str, tex_path: str) -> None:
     for r in rows:
         w.writerow({**r, "our_value": f"{r['our_value']:.4g}", "error": f"{r['error']:.2g}",
                     "needed_error": f"{r['needed_error']:.2g}",
-                    "decision_error": f"{r.get('decision_error', math.nan):.2g}"})
+                    "decision_error": f"{r['decision_error']:.2g}"})
     write_text(csv_path, buf.getvalue())
     write_text(tex_path, claims_tex(rows))
 

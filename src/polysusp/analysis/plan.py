@@ -97,11 +97,11 @@ def plan(claims: pd.DataFrame, measured: float, tiers: dict[str, float],
     runs) also ``cpu_h``: the core-hours that decide it (module docstring)."""
     out = []
     for _, r in claims.iterrows():
-        err, need = float(r["error"]), float(r["needed_error"])
-        if math.isfinite(_float(r.get("decision_error"))):
-            need = _float(r.get("decision_error"))
+        err, decision = float(r["error"]), _float(r.get("decision_error"))
+        need = decision if math.isfinite(decision) else float(r["needed_error"])
         key = str(r.get("key", "") or "")
-        dof = float(r["dof"]) if "dof" in r and str(r["dof"]) not in ("", "nan") else math.inf
+        dof = _float(r.get("dof"))
+        dof = math.inf if math.isnan(dof) else dof
         factor = (err / need) ** 2 if need > 0 else math.nan
         row = {"claim": r["claim"], "verdict": r["verdict"], "error": err, "needed_error": need,
                "factor": factor}
