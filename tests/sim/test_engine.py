@@ -199,6 +199,21 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
     assert np.array_equal(e.state.xi, e2.state.xi)
 
 
+@pytest.mark.parametrize("kn", [2.0e4, 5.0e4, 2.0e5])
+def test_step_shrinks_as_step_kn_over_kn_above_step_kn(kn):
+    """ModelParams.step_disp: above step_kn the step bound is step_kn / kn of the fixed bound
+    (LF_DEM's, step_kn = inf), at or below it the same. With explicit springs the solve does
+    not depend on the bound, so the first step's dt shows the ratio to rounding."""
+    d = np.loadtxt(STATIC)
+
+    def first_dt(step_kn):
+        p = ModelParams(mu=0.2, kn=kn, springs="explicit", step_kn=step_kn)
+        assert p.step_disp == p.disp_max * min(1.0, step_kn / kn)
+        return Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, p).step()
+
+    assert first_dt(5.0e4) / first_dt(math.inf) == pytest.approx(min(1.0, 5.0e4 / kn), rel=1e-12)
+
+
 @pytest.mark.parametrize("springs", ["implicit", "midpoint"])
 def test_implicit_springs_follow_the_explicit_scheme_in_half_the_steps(springs):
     """Dense frictional start (N = 60, phi = 0.6, kn = 5e4): implicit sticking springs at

@@ -40,7 +40,7 @@ def field_default(cls, name):
     return {f.name: f.default for f in dataclasses.fields(cls)}[name]
 
 
-MODEL = ["mu", "tc", "disp_max", "springs", "solver", "solver_tol"]
+MODEL = ["mu", "tc", "disp_max", "step_kn", "springs", "solver", "solver_tol"]
 RUN = ["sample_interval", "checkpoint_every", "transient", "target_error", "max_strain"]
 
 

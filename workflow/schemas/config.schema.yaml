@@ -204,6 +204,14 @@ properties:
             type: number
             exclusiveMinimum: 0
             default: 0.002
+          step_kn:
+            description: >-
+              Stiffness above which the step's displacement shrinks as step_kn / kn, so that
+              the stiff tangential springs stay resolved when the tuner raises kn
+              (docs/simulator.md); .inf for LF_DEM's fixed bound.
+            type: number
+            exclusiveMinimum: 0
+            default: 50000.0
           springs:
             description: >-
               Tangential springs of sticking contacts: linearly implicit over the step bound

@@ -159,7 +159,7 @@ def radius_source(case: str, n_particles: int, psd_n: int = 1000) -> dict:
 def model_args(model: dict) -> str:
     """Command-line options of ``polysusp simulate`` for the ``simulation.model`` settings."""
     out = []
-    for key in ("mu", "kn", "tc", "disp_max", "springs", "solver", "solver_tol"):
+    for key in ("mu", "kn", "tc", "disp_max", "step_kn", "springs", "solver", "solver_tol"):
         val = model.get(key)
         if val is not None:
             out.append(f"--{key.replace('_', '-')} {val}")

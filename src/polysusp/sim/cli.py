@@ -24,8 +24,8 @@ from .run import RunSpec
 from .spec import field_default
 
 #: the ModelParams fields set by options of the same name (``--disp-max`` -> disp_max)
-MODEL_OPTIONS = ("mu", "kn", "kt", "tc", "disp_max", "sd_coeff", "lubrication", "rot_stresslet",
-                 "solver", "springs", "solver_tol")
+MODEL_OPTIONS = ("mu", "kn", "kt", "tc", "disp_max", "step_kn", "sd_coeff", "lubrication",
+                 "rot_stresslet", "solver", "springs", "solver_tol")
 #: strain discarded by default (Pednekar et al. 2018 discard 2 strain units)
 DEFAULT_TRANSIENT = spec_rules.DEFAULT_TRANSIENT
 
@@ -91,7 +91,11 @@ def register(subparsers) -> None:
                      help="normal contact relaxation time in strain (%(default)s; <= 0: "
                           "lubrication at contact)")
     mod.add_argument("--disp-max", type=float, default=field_default(ModelParams, "disp_max"),
-                     help="largest non-affine displacement per step, in a_ref (%(default)s)")
+                     help="largest non-affine displacement per step, in a_ref, at kn up to "
+                          "--step-kn (%(default)s)")
+    mod.add_argument("--step-kn", type=float, default=field_default(ModelParams, "step_kn"),
+                     help="stiffness above which the step shrinks as step-kn / kn, keeping the "
+                          "stiff springs resolved (%(default)s; inf: LF_DEM's fixed bound)")
     mod.add_argument("--springs", choices=SPRINGS, default=field_default(ModelParams, "springs"),
                      help="tangential springs of sticking contacts: linearly implicit over "
                           "the step bound (stable at --disp-max 0.002), explicit in the "

@@ -363,10 +363,10 @@ class Engine:
                 f"{self.params.max_overlap_abort}; raise --kn or lower --disp-max")
 
     def _step_bound(self, speed: float, max_dt: float) -> float:
-        """LF_DEM's step rule (docs/model.md §6.3): disp_max / speed, at most disp_max and
-        max_dt [strain]."""
-        disp_max = self.params.disp_max
-        return min(disp_max / speed if speed > 0 else math.inf, disp_max, max_dt)
+        """LF_DEM's step rule (docs/model.md §6.3) with the displacement
+        ``ModelParams.step_disp``: step_disp / speed, at most step_disp and max_dt [strain]."""
+        disp = self.params.step_disp
+        return min(disp / speed if speed > 0 else math.inf, disp, max_dt)
 
     def step(self, max_dt: float = math.inf) -> float:
         """Advance one predictor-corrector step (docs/model.md §6.1); return dt [strain]."""

@@ -7,6 +7,7 @@ pair of mean radius 1; the stiffness of a pair is kn * abar, docs/model.md §4.2
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 
 from ..errors import UserError
@@ -17,8 +18,8 @@ SOLVERS = ("pcg", "dilu", "direct")
 SPRINGS = ("explicit", "implicit", "midpoint")
 #: LF_DEM's scheme, the engine's defaults up to 8325d2a: explicit springs at
 #: LF_DEM's step bound, tight solves, no warm-start reduction; ``ModelParams(**LFDEM_SCHEME)``
-LFDEM_SCHEME = {"springs": "explicit", "disp_max": 1.0e-3, "solver_tol": 1.0e-6,
-                "solver_reduction": 1.0}
+LFDEM_SCHEME = {"springs": "explicit", "disp_max": 1.0e-3, "step_kn": math.inf,
+                "solver_tol": 1.0e-6, "solver_reduction": 1.0}
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,12 @@ class ModelParams:
     lub_max_gap: lubrication cut-off xi_max in reduced gap (docs/model.md §3.2).
     sd_coeff: one-body Stokes drag factor (docs/model.md §3.8).
     disp_max: largest non-affine (or sliding) displacement per step [a_ref] (docs/model.md §6.3);
-        2e-3 with the implicit springs (LF_DEM's 1e-3 with its explicit scheme).
+        2e-3 with the implicit springs (LF_DEM's 1e-3 with its explicit scheme), at kn up to
+        step_kn.
+    step_kn: the stiffness above which the step bound shrinks as step_kn / kn (``step_disp``),
+        so that the stiff tangential springs' rate kt abar / R_t times dt stays where the step
+        study validated it (kn 5e4: disp_max 2e-3 converged to 0.2 %; at kn 1.5e5 an unscaled
+        2e-3 gives eta_r 30-60 % low; docs/simulator.md "Dense runs"); inf = LF_DEM's fixed bound.
     lubrication: "tangential" (full model) or "normal" (squeeze only).
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
@@ -65,6 +71,7 @@ class ModelParams:
     lub_max_gap: float = 0.5
     sd_coeff: float = 1.0
     disp_max: float = 2.0e-3
+    step_kn: float = 5.0e4
     lubrication: str = "tangential"
     rot_stresslet: str = "lfdem"
     skin: float = 0.3
@@ -88,6 +95,7 @@ class ModelParams:
             (0 < self.lub_max_gap < 1, f"lub_max_gap must be in (0, 1) (got {self.lub_max_gap})"),
             (self.sd_coeff > 0, f"sd_coeff must be > 0 (got {self.sd_coeff})"),
             (self.disp_max > 0, f"disp_max must be > 0 (got {self.disp_max})"),
+            (self.step_kn > 0, f"step_kn must be > 0 (got {self.step_kn})"),
             (self.skin > 0, f"skin must be > 0 (got {self.skin})"),
             (self.lubrication in LUBRICATION_MODELS,
              f"lubrication must be one of {LUBRICATION_MODELS} (got {self.lubrication!r})"),
@@ -105,6 +113,11 @@ class ModelParams:
                 raise UserError(message)
 
     @property
+    def step_disp(self) -> float:
+        """The step bound's displacement [a_ref]: disp_max, times step_kn / kn above step_kn."""
+        return self.disp_max * min(1.0, self.step_kn / self.kn)
+
+    @property
     def dashpot_normal(self) -> float:
         """beta_n of docs/model.md §3.11: 4 kn tc, or 1/roughness when tc <= 0."""
         return 4.0 * self.kn * self.tc if self.tc > 0 else 1.0 / self.roughness
@@ -112,8 +125,6 @@ class ModelParams:
     @property
     def dashpot_tangential(self) -> float:
         """beta_t of docs/model.md §3.11: ln(1/roughness) (tangential model or friction on), else 0."""
-        import math
-
         if self.lubrication == "tangential" or self.mu > 0:
             return math.log(1.0 / self.roughness)
         return 0.0
