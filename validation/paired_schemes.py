@@ -5,14 +5,16 @@ about 13 % at N = 250, 3 strains); paired runs can, because both schemes start f
 sheared state and follow the same path until they decorrelate (about 0.6 strain).
 
 For each case and seed a *mother run* is made with the production defaults (``ModelParams()``:
-implicit springs, disp_max 2e-3, CG tolerance 1e-3 with the warm-start reduction 0.03): a
+implicit springs, disp_max 2e-3 shrinking as 5e4 / kn above kn = 5e4, CG tolerance 1e-3 with
+the warm-start reduction 0.03): a
 random configuration, ``initial_stiffness(phi)`` raised during a ``--transient`` by the
 production tuner (``StiffnessTuner``, max overlap 3 %), then kn fixed. Every ``--window``
 strain after the transient its state is taken; the mother's own next window is the defaults'
 arm of that pair, and from the same state each other arm runs one window:
 
-* ``lfdem``: LF_DEM's scheme (``params.LFDEM_SCHEME``: explicit springs, disp_max 1e-3, CG
-  tolerance 1e-6, no reduction) at the same kn;
+* ``lfdem``: LF_DEM's scheme (``params.LFDEM_SCHEME``: explicit springs, a fixed disp_max
+  1e-3, CG tolerance 1e-6, no reduction) at the same kn (unstable above kn ~ 1e5; with the
+  step law: ``springs=explicit+disp_max=0.001+solver_tol=1e-06+solver_reduction=1.0``);
 * ``kn2``: the defaults at twice the tuned kn and kt (the rigid-limit check);
 * ``restart``: the defaults themselves, rebuilt from the state (a control: it must follow the
   mother run, so its difference is 0 to rounding);

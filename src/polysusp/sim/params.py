@@ -48,8 +48,9 @@ class ModelParams:
         per iteration; it pays only with implicit springs) or "direct" (sparse LU).
     springs: "implicit" (default): the springs of sticking contacts linearly implicit (kt
         abar times the step bound enters R_FU in both stages of the predictor-corrector),
-        stable and converged at disp_max 2e-3; "explicit": LF_DEM's scheme, stable only for
-        dt below ~2 R_t / (kt abar), which disp_max 1e-3 keeps; "midpoint": implicit over half
+        stable and converged at disp_max 2e-3 (with the step law of step_kn); "explicit":
+        LF_DEM's scheme, stable only for dt below ~2 R_t / (kt abar), which disp_max 1e-3
+        keeps up to kn ~ 5e4; "midpoint": implicit over half
         the step bound. Matched runs: docs/simulator.md, "Dense runs".
     solver_tol: relative residual of the CG solves in the time steps (1e-3: at phi = 0.6 the
         trajectory of 1e-6 to three or four digits over 0.4 strain, at a third of the
