@@ -39,7 +39,8 @@ class ModelParams:
     step_kn: the stiffness above which the step bound shrinks as step_kn / kn (``step_disp``),
         so that the stiff tangential springs' rate kt abar / R_t times dt stays where the step
         study validated it (kn 5e4: disp_max 2e-3 converged to 0.2 %; at kn 1.5e5 an unscaled
-        2e-3 gives eta_r 30-60 % low; docs/simulator.md "Dense runs"); inf = LF_DEM's fixed bound.
+        2e-3 gives eta_r about 30 % low; docs/simulator.md "Validation"); inf = LF_DEM's
+        fixed bound.
     lubrication: "tangential" (full model) or "normal" (squeeze only).
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
