@@ -201,17 +201,52 @@ def test_frictional_run_coulomb_never_violated_and_restart_is_exact():
 
 @pytest.mark.parametrize("kn", [2.0e4, 5.0e4, 2.0e5])
 def test_step_shrinks_as_step_kn_over_kn_above_step_kn(kn):
-    """ModelParams.step_disp: above step_kn the step bound is step_kn / kn of the fixed bound
-    (LF_DEM's, step_kn = inf), at or below it the same. With explicit springs the solve does
-    not depend on the bound, so the first step's dt shows the ratio to rounding."""
+    """ModelParams.step_disp: above step_kn the step bound is step_kn / (kn g) of the fixed
+    bound (LF_DEM's, step_kn = inf), at or below it the same; g = 2.4^2 / 5.6 for the static
+    configuration's radii 1 and 1.4. With explicit springs the solve does not depend on the
+    bound, so the first step's dt shows the ratio to rounding."""
     d = np.loadtxt(STATIC)
+    g = 2.4**2 / (4 * 1.4)
 
     def first_dt(step_kn):
         p = ModelParams(mu=0.2, kn=kn, springs="explicit", step_kn=step_kn)
-        assert p.step_disp == p.disp_max * min(1.0, step_kn / kn)
-        return Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, p).step()
+        assert p.step_disp() == p.disp_max * min(1.0, step_kn / kn)
+        e = Engine(d[:, :3], d[:, 3], (L_STATIC,) * 3, p)
+        assert e.rate_factor == pytest.approx(g, rel=1e-12)
+        return e.step()
 
-    assert first_dt(5.0e4) / first_dt(math.inf) == pytest.approx(min(1.0, 5.0e4 / kn), rel=1e-12)
+    expected = min(1.0, 5.0e4 / (kn * g))
+    assert first_dt(5.0e4) / first_dt(math.inf) == pytest.approx(expected, rel=1e-12)
+
+
+def test_pair_rate_factor_is_one_for_equal_spheres_and_grows_with_the_size_ratio():
+    """(a_min + a_max)^2 / (4 a_min a_max): 1 for equal radii, 25/16 for a ratio of 4, the same
+    for any scale and for the ratio inverted, and set by the extremes alone."""
+    from polysusp.sim.params import pair_rate_factor
+
+    assert pair_rate_factor(np.full(7, 1.3)) == 1.0
+    assert pair_rate_factor([1.0, 4.0]) == pytest.approx(25 / 16, rel=1e-15)
+    assert pair_rate_factor([0.3, 1.2, 0.5, 0.9]) == pytest.approx(25 / 16, rel=1e-15)
+    assert pair_rate_factor([2.0, 3.0]) == pytest.approx(pair_rate_factor([1.0, 1.5]), rel=1e-15)
+
+
+@pytest.mark.parametrize("kn", [2.0e4, 3.5e4, 1.0e5])
+def test_step_shrinks_with_the_pair_rate_factor_of_unequal_spheres(kn):
+    """Radii 1:4 (rate factor 25/16): the bound is step_kn / (kn 25/16) of the fixed one where
+    kn 25/16 exceeds step_kn (kn 3.5e4, 1e5), the fixed one below (kn 2e4)."""
+    from polysusp.sim.initial import random_configuration
+
+    a = np.where(np.arange(40) % 8 == 0, 4.0, 1.0)
+    x, box = random_configuration(a, 0.3, 2)
+
+    def first_dt(step_kn):
+        p = ModelParams(mu=0.2, kn=kn, springs="explicit", step_kn=step_kn)
+        e = Engine(x, a, box, p)
+        assert e.rate_factor == pytest.approx(25 / 16, rel=1e-15)
+        return e.step()
+
+    expected = min(1.0, 5.0e4 / (kn * 25 / 16))
+    assert first_dt(5.0e4) / first_dt(math.inf) == pytest.approx(expected, rel=1e-12)
 
 
 @pytest.mark.parametrize("springs", ["implicit", "midpoint"])

@@ -94,8 +94,9 @@ def register(subparsers) -> None:
                      help="largest non-affine displacement per step, in a_ref, at kn up to "
                           "--step-kn (%(default)s)")
     mod.add_argument("--step-kn", type=float, default=field_default(ModelParams, "step_kn"),
-                     help="stiffness above which the step shrinks as step-kn / kn, keeping the "
-                          "stiff springs resolved (%(default)s; inf: LF_DEM's fixed bound)")
+                     help="stiffness above which the step shrinks as step-kn / (kn g), g the "
+                          "radii's pair rate factor (1 for equal spheres), keeping the stiff "
+                          "springs resolved (%(default)s; inf: LF_DEM's fixed bound)")
     mod.add_argument("--springs", choices=SPRINGS, default=field_default(ModelParams, "springs"),
                      help="tangential springs of sticking contacts: linearly implicit over "
                           "the step bound (stable at --disp-max 0.002), explicit in the "

@@ -26,7 +26,7 @@ from .contact import increment_stretch, update_contacts
 from .engine_api import EngineSample
 from .geometry import CONTACT, pair_geometry
 from .neighbours import candidate_pairs, check_box, max_lub_range, needs_rebuild
-from .params import ModelParams
+from .params import ModelParams, pair_rate_factor
 from .resistance import assemble
 from .stress import particle_stresslets
 from .threads import use_threads
@@ -166,8 +166,9 @@ class Engine:
 
     Three parts, kept apart: ``params`` (frozen :class:`ModelParams`; replaced as a whole by
     :meth:`set_stiffness`), ``state`` (:class:`EngineState`, what a checkpoint saves) and the
-    scratch ``pairs`` (:class:`PairBuffers`) and ``work`` (:class:`Workspace`). ``r_max`` and
-    ``volume`` are constants of the run. ``threads`` > 1 selects the numba-parallel solver
+    scratch ``pairs`` (:class:`PairBuffers`) and ``work`` (:class:`Workspace`). ``r_max``,
+    ``rate_factor`` (the step law's :func:`.params.pair_rate_factor`) and ``volume`` are
+    constants of the run. ``threads`` > 1 selects the numba-parallel solver
     kernels and sets numba's thread count (:func:`.threads.use_threads`).
     """
 
@@ -196,6 +197,7 @@ class Engine:
         self.params = params
         self.state = state
         self.r_max = max_lub_range(state.a, params.lub_max_gap)
+        self.rate_factor = pair_rate_factor(state.a) if state.a.size else 1.0
         self.volume = state.box[0] * state.box[1] * state.box[2]
         self.work = Workspace.allocate(state.a.shape[0], use_threads(threads))
         self.pairs = PairBuffers.allocate(state.pi.shape[0])
@@ -364,8 +366,9 @@ class Engine:
 
     def _step_bound(self, speed: float, max_dt: float) -> float:
         """LF_DEM's step rule (docs/model.md §6.3) with the displacement
-        ``ModelParams.step_disp``: step_disp / speed, at most step_disp and max_dt [strain]."""
-        disp = self.params.step_disp
+        ``ModelParams.step_disp`` of this system's ``pair_rate_factor``: step_disp / speed, at
+        most step_disp and max_dt [strain]."""
+        disp = self.params.step_disp(self.rate_factor)
         return min(disp / speed if speed > 0 else math.inf, disp, max_dt)
 
     def step(self, max_dt: float = math.inf) -> float:

@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field
 
+import numpy as np
+
 from ..errors import UserError
 
 LUBRICATION_MODELS = ("tangential", "normal")
@@ -20,6 +22,19 @@ SPRINGS = ("explicit", "implicit", "midpoint")
 #: LF_DEM's step bound, tight solves, no warm-start reduction; ``ModelParams(**LFDEM_SCHEME)``
 LFDEM_SCHEME = {"springs": "explicit", "disp_max": 1.0e-3, "step_kn": math.inf,
                 "solver_tol": 1.0e-6, "solver_reduction": 1.0}
+
+
+def pair_rate_factor(a) -> float:
+    """The largest stiffness-to-resistance ratio of a pair of the radii ``a``, relative to two
+    equal spheres: (a_min + a_max)^2 / (4 a_min a_max) (1 for equal radii, 1.5625 for a size
+    ratio of 4): a pair's spring is k abar (abar its mean radius, docs/model.md §4.2) and its
+    near-contact resistance scales with its reduced radius a_i a_j / (a_i + a_j), so this is
+    the ratio abar / (2 a_red) of the most unequal pair. A heuristic, checked where it matters
+    (docs/simulator.md "Validation": delta 4 at kn 5e4 converged with it, 2 % low without).
+    Used by ``ModelParams.step_disp``."""
+    a = np.asarray(a, dtype=np.float64)
+    lo, hi = float(a.min()), float(a.max())
+    return (lo + hi) ** 2 / (4.0 * lo * hi)
 
 
 @dataclass(frozen=True)
@@ -36,11 +51,12 @@ class ModelParams:
     disp_max: largest non-affine (or sliding) displacement per step [a_ref] (docs/model.md §6.3);
         2e-3 with the implicit springs (LF_DEM's 1e-3 with its explicit scheme), at kn up to
         step_kn.
-    step_kn: the stiffness above which the step bound shrinks as step_kn / kn (``step_disp``),
-        so that the stiff tangential springs' rate kt abar / R_t times dt stays where the step
-        study validated it (kn 5e4: disp_max 2e-3 converged to 0.2 %; at kn 1.5e5 an unscaled
-        2e-3 gives eta_r about 30 % low; docs/simulator.md "Validation"); inf = LF_DEM's
-        fixed bound.
+    step_kn: the stiffness above which the step bound shrinks as step_kn / (kn g), g =
+        :func:`pair_rate_factor` of the radii (``step_disp``), so that the stiffest springs'
+        rate times dt stays where the step studies validated it (equal spheres at kn 5e4:
+        disp_max 2e-3 converged to 0.2 %; at kn 1.5e5 an unscaled 2e-3 gives eta_r about 30 %
+        low; bidisperse delta 4 at kn 5e4 about 2 % low without g; docs/simulator.md
+        "Validation"); inf = LF_DEM's fixed bound.
     lubrication: "tangential" (full model) or "normal" (squeeze only).
     rot_stresslet: "lfdem" (Y^M in the rotational stresslet, LF_DEM's form) or "jeffrey" (Y^H).
     skin: Verlet skin added to the lubrication range of every pair [a_ref].
@@ -114,10 +130,11 @@ class ModelParams:
             if not ok:
                 raise UserError(message)
 
-    @property
-    def step_disp(self) -> float:
-        """The step bound's displacement [a_ref]: disp_max, times step_kn / kn above step_kn."""
-        return self.disp_max * min(1.0, self.step_kn / self.kn)
+    def step_disp(self, rate_factor: float = 1.0) -> float:
+        """The step bound's displacement [a_ref]: disp_max, times step_kn / (kn rate_factor)
+        where kn rate_factor exceeds step_kn; ``rate_factor`` is :func:`pair_rate_factor` of
+        the radii (1 for equal spheres)."""
+        return self.disp_max * min(1.0, self.step_kn / (self.kn * rate_factor))
 
     @property
     def dashpot_normal(self) -> float:
