@@ -15,7 +15,9 @@ arm of that pair, and from the same state each other arm runs one window:
 * ``lfdem``: LF_DEM's scheme (``params.LFDEM_SCHEME``: explicit springs, a fixed disp_max
   1e-3, CG tolerance 1e-6, no reduction) at the same kn (unstable above kn ~ 1e5; with the
   step law: ``springs=explicit+disp_max=0.001+solver_tol=1e-06+solver_reduction=1.0``);
-* ``kn2``: the defaults at twice the tuned kn and kt (the rigid-limit check);
+* ``kn2``: the defaults at twice the tuned kn and kt (the rigid-limit check; with
+  ``--kn-factor F`` the mother itself runs at F times the tuned kn after the transient, and
+  ``--relax`` strain more before its first pair, so ``kn2`` compares 2F with F);
 * ``restart``: the defaults themselves, rebuilt from the state (a control: it must follow the
   mother run, so its difference is 0 to rounding);
 * ``SETTING=VALUE[+SETTING=VALUE]``: the defaults with ModelParams settings changed, a CPU
@@ -32,7 +34,7 @@ re-summarises saved runs.
 
 Usage: python validation/paired_schemes.py [--cases mono_0.60,bi_d4_z0.65_0.60,...]
        [--n 250] [--seeds 1,2] [--pairs 5] [--window 1] [--transient 1] [--arms lfdem,kn2]
-       [--jobs 2] [--json FILE | --from-json FILE ...]
+       [--kn-factor 1 --relax 0.5] [--jobs 2] [--json FILE | --from-json FILE ...]
 A case is ``<case name>_<phi>`` with the case grammar of :mod:`polysusp.case`.
 """
 
@@ -118,6 +120,12 @@ def mother(task: dict) -> dict:
         if eng.strain >= task["transient"] - 1e-12:
             break
         target = eng.strain + SAMPLE
+        while eng.strain < target - 1e-12:
+            eng.step(max_dt=target - eng.strain)
+    if task.get("kn_factor", 1.0) != 1.0:  # a stiffer mother: scale, then relax
+        eng.set_stiffness(task["kn_factor"] * float(eng.params.kn),
+                          task["kn_factor"] * float(eng.params.kt))
+        target = eng.strain + task["relax"]
         while eng.strain < target - 1e-12:
             eng.step(max_dt=target - eng.strain)
     tuned = eng.params
@@ -210,6 +218,10 @@ def main():
     ap.add_argument("--window", type=float, default=1.0)
     ap.add_argument("--transient", type=float, default=1.0)
     ap.add_argument("--arms", default="lfdem,kn2")
+    ap.add_argument("--kn-factor", type=float, default=1.0,
+                    help="scale the mother's tuned kn and kt by this after the transient")
+    ap.add_argument("--relax", type=float, default=0.5,
+                    help="strain the mother runs at the scaled kn before its first pair")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json")
     ap.add_argument("--from-json", nargs="+")
@@ -225,7 +237,7 @@ def main():
         arm_params(arm, ModelParams())  # a wrong arm stops here, not after the transients
     tasks = [{"case": case, "seed": int(seed), "n": args.n, "pairs": args.pairs,
               "window": args.window, "transient": args.transient,
-              "arms": args.arms.split(",")}
+              "arms": args.arms.split(","), "kn_factor": args.kn_factor, "relax": args.relax}
              for case in args.cases.split(",") for seed in args.seeds.split(",")]
     t0 = time.time()
     runs = []
