@@ -90,7 +90,7 @@ campaign:
       lognormal: {alpha: [0.30]}
       equivalent: true
       phi: [0.55]
-      seeds: [1, 2, 3, 4]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8]   # four left normal 0.2 at -0.03 +- 0.04 (needs 0.035)
       target_error: 0.04
       max_strain: 12.0
       claims: [equivalent_normal_a0.20_eta_r, equivalent_lognormal_a0.30_eta_r]
