@@ -94,7 +94,7 @@ campaign:
       seeds: [1, 2, 3, 4, 5, 6, 7, 8]
       target_error: 0.04
       max_strain: 12.0
-      claims: [equivalent_normal_a0.20_eta_r, equivalent_lognormal_a0.30_eta_r]
+      claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r]
     - name: predicted          # the polydisperse phi_m curves the predictions are tested on,
       normal: {alpha: [0.20]}  # and the map node at the equivalent of lognormal_a0.30's sample
       lognormal: {alpha: [0.30]}
