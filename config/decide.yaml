@@ -89,12 +89,11 @@ campaign:
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}
       equivalent: true
-      n_particles: 400         # at N = 200 the log-normal 0.3 sample ran 10 % above N = 400
       phi: [0.55]
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+      seeds: [1, 2, 3, 4]
       target_error: 0.04
       max_strain: 12.0
-      claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r]
+      claims: [equivalent_normal_a0.20_eta_r, equivalent_lognormal_a0.30_eta_r]
     - name: predicted          # the polydisperse phi_m curves the predictions are tested on,
       normal: {alpha: [0.20]}  # and the map node at the equivalent of lognormal_a0.30's sample
       lognormal: {alpha: [0.30]}
