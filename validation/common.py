@@ -5,6 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 
+def shear(eng, strain: float) -> None:
+    """Advance ``eng`` by ``strain``, landing on it exactly, without samples."""
+    target = eng.strain + strain
+    while eng.strain < target - 1e-12:
+        eng.step(max_dt=target - eng.strain)
+
+
 def sampled_run(eng, strain: float, fields: tuple[str, ...], interval: float = 0.01) -> np.ndarray:
     """Advance ``eng`` to ``strain``, sampling every ``interval``; rows (strain, *fields)."""
     rows, nxt = [], eng.strain

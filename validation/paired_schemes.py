@@ -49,7 +49,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import replace
 
 import numpy as np
-from common import sampled_run
+from common import sampled_run, shear
 
 from polysusp.api import case_radii
 from polysusp.files import write_text
@@ -119,15 +119,11 @@ def mother(task: dict) -> dict:
             eng.set_stiffness(new, float(eng.params.kt) * new / float(eng.params.kn))
         if eng.strain >= task["transient"] - 1e-12:
             break
-        target = eng.strain + SAMPLE
-        while eng.strain < target - 1e-12:
-            eng.step(max_dt=target - eng.strain)
+        shear(eng, SAMPLE)
     if task.get("kn_factor", 1.0) != 1.0:  # a stiffer mother: scale, then relax
         eng.set_stiffness(task["kn_factor"] * float(eng.params.kn),
                           task["kn_factor"] * float(eng.params.kt))
-        target = eng.strain + task["relax"]
-        while eng.strain < target - 1e-12:
-            eng.step(max_dt=target - eng.strain)
+        shear(eng, task["relax"])
     tuned = eng.params
     out = {**task, "kn": float(tuned.kn), "transient_cpu": time.process_time() - t0,
            "pairs": []}

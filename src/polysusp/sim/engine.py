@@ -197,7 +197,7 @@ class Engine:
         self.params = params
         self.state = state
         self.r_max = max_lub_range(state.a, params.lub_max_gap)
-        self.rate_factor = pair_rate_factor(state.a) if state.a.size else 1.0
+        self.rate_factor = pair_rate_factor(state.a)
         self.volume = state.box[0] * state.box[1] * state.box[2]
         self.work = Workspace.allocate(state.a.shape[0], use_threads(threads))
         self.pairs = PairBuffers.allocate(state.pi.shape[0])

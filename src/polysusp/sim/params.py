@@ -31,8 +31,10 @@ def pair_rate_factor(a) -> float:
     near-contact resistance scales with its reduced radius a_i a_j / (a_i + a_j), so this is
     the ratio abar / (2 a_red) of the most unequal pair. A heuristic, checked where it matters
     (docs/simulator.md "Validation": delta 4 at kn 5e4 converged with it, 2 % low without).
-    Used by ``ModelParams.step_disp``."""
+    Used by ``ModelParams.step_disp``; 1 for no radii."""
     a = np.asarray(a, dtype=np.float64)
+    if a.size == 0:
+        return 1.0
     lo, hi = float(a.min()), float(a.max())
     return (lo + hi) ** 2 / (4.0 * lo * hi)
 
