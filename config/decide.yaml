@@ -85,15 +85,16 @@ campaign:
       seeds: [1, 2, 3, 4]
       claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
                equal_mono_lognormal_a0.10]
-    - name: equivalents        # polydisperse equal to its equivalent bidisperse system
-      normal: {alpha: [0.20]}
-      lognormal: {alpha: [0.30]}
+    - name: equivalents        # polydisperse equal to its equivalent bidisperse system, at
+      normal: {alpha: [0.20]}  # N = 400: at N = 200 the log-normal 0.3 sample ran 10 % above
+      lognormal: {alpha: [0.30]}  # N = 400, its equivalent 2 % (docs/measurements.md)
       equivalent: true
+      n_particles: 400
       phi: [0.55]
-      seeds: [1, 2, 3, 4]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8]
       target_error: 0.04
       max_strain: 12.0
-      claims: [equivalent_normal_a0.20_eta_r, equivalent_lognormal_a0.30_eta_r]
+      claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r]
     - name: predicted          # the polydisperse phi_m curves the predictions are tested on,
       normal: {alpha: [0.20]}  # and the map node at the equivalent of lognormal_a0.30's sample
       lognormal: {alpha: [0.30]}

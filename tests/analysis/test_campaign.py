@@ -223,3 +223,13 @@ def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
     named = cp.claim_keys(cfg)
     assert len(named) >= 20
     assert set(named) <= keys, sorted(set(named) - keys)
+    # and each is a row of the claims table of the runs its own target runs (claim_<key>)
+    index = cp.job_index(cp.expand_campaign(cfg))
+    for key in named:
+        if key.startswith("predicted_phi_m_"):
+            continue
+        part = build_rheology([str(tmp_path / j.path) for j in cp.claim_runs(cfg, key, index)],
+                              tier="decide")
+        rows = claims_table(part, fit_rheology(part, min_points=3),
+                            deltas=tuple(cfg["campaign"]["claims"]["deltas"]))
+        assert key in {r["key"] for r in rows}, key

@@ -402,12 +402,46 @@ def test_reduction_rows_caution_when_the_mono_reference_is_layered(rheo_fits):
     assert "is layered" not in row["criterion"]
 
 
+def test_equivalents_are_paired_at_the_same_n(tmp_path):
+    """A polydisperse case is compared with its equivalent at its own N: with the
+    equivalent run only at N = 60, the base N = 30 case has no equivalence row, the N = 60
+    repeat has, keyed by its name."""
+    from polysusp.analysis.campaign import run_path
+    from polysusp.analysis.synthetic import write_synthetic_run
+
+    files = []
+    for case, n in (("normal_a0.20", 30), ("normal_a0.20_N60", 60),
+                    ("eqbi_normal_a0.20_N60", 60), ("mono", 30)):
+        for phi in (0.5, 0.6):
+            p = tmp_path / run_path(case, phi, 1, root="runs")
+            write_synthetic_run(p, case, phi, 1, n_particles=n, strain=4.0, noise=0.03)
+            files.append(str(p))
+    rheo = ag.build_rheology(files)
+    keys = {r["key"]: r for r in claims.claims_table(rheo, fitting.fit_rheology(rheo))}
+    assert "equivalent_normal_a0.20_N60_eta_r" in keys
+    assert not any(k.startswith("equivalent_normal_a0.20_") and "N60" not in k for k in keys)
+    assert keys["equivalent_normal_a0.20_N60_eta_r"]["claim"].startswith(
+        "normal_a0.20_N60 vs eqbi_normal_a0.20_N60")
+
+
 def test_undecided_rows_say_which_tier_plans_them():
     assert claims.planned_in("zeta_min_d2", "inconclusive", {"decide tier": ["zeta_min_d2"]}
                              ) == "decide tier (target claim_zeta_min_d2)"
     assert claims.planned_in("zeta_min_d2", "not run", {"decide tier": ["phi_m_mono"]}
                              ) == claims.NOT_PLANNED
     assert claims.planned_in("zeta_min_d2", "reproduced", {"decide tier": ["zeta_min_d2"]}) == ""
+    # a tier that decides the claim at another N plans it, under its own target
+    at_400 = {"decide tier": ["equivalent_normal_a0.20_N400_eta_r"]}
+    assert claims.planned_in("equivalent_normal_a0.20_eta_r", "inconclusive", at_400
+                             ) == "decide tier (target claim_equivalent_normal_a0.20_N400_eta_r)"
+    # the quantity N2 is not a particle number: its row is not the eta_r row
+    assert claims.planned_in("equivalent_normal_a0.20_N2", "inconclusive", at_400
+                             ) == claims.NOT_PLANNED
+    assert claims.planned_in("equivalent_normal_a0.20_N2", "inconclusive",
+                             {"d": ["equivalent_normal_a0.20_N400_N2"]}
+                             ) == "d (target claim_equivalent_normal_a0.20_N400_N2)"
+    assert claims.planned_in("equivalent_lognormal_a0.30_eta_r", "inconclusive", at_400
+                             ) == claims.NOT_PLANNED
     rheo = synthetic.rheology(noise=0.0)
     rows = claims.claims_table(rheo, fitting.fit_rheology(rheo),
                                plans={"decide tier": ["phi_m_mono"]})

@@ -34,6 +34,7 @@ per-claim target (:func:`planned_in`), or :data:`NOT_PLANNED`.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import partial
@@ -494,13 +495,14 @@ def delta_claims(deltas, zeta_phi_m: float = 0.65) -> list[Claim]:
 
 
 def pair_claims(rheology: xr.Dataset) -> list[Claim]:
-    """Polydisperse cases vs their equivalent bidisperse systems (eta_r, N2, Pi) and
-    finite-size repeats vs their base case, for the pairs the dataset has."""
+    """Polydisperse cases vs their equivalent bidisperse systems at the same N (eta_r, N2,
+    Pi) and finite-size repeats vs their base case, for the pairs the dataset has."""
     out = []
     for fam in ("normal", "lognormal"):
-        for poly in select.cases(rheology, fam):
+        for poly in select.cases(rheology, fam, repeats=True):
             alpha = float(rheology["alpha"].sel(case=poly))
-            eq = select.one_case(rheology, f"eqbi_{fam}", alpha=alpha)
+            n = float(rheology["n_particles"].sel(case=poly))
+            eq = select.one_case(rheology, f"eqbi_{fam}", alpha=alpha, n_particles=n)
             if eq is not None:
                 out += [Claim(f"{poly} vs {eq}: {q} difference", "excellent agreement",
                               _EQUAL_NULL, EQUAL, partial(equal_to, a=poly, b=eq, quantity=q),
@@ -532,12 +534,20 @@ def definitions(rheology: xr.Dataset, deltas=(2, 3, 4), collapse_tolerance: floa
 
 def planned_in(key: str, verdict: str, plans: dict[str, str]) -> str:
     """Where an undecided claim is planned: ``plans`` maps a tier's name to the claim keys
-    its campaign names (:func:`polysusp.analysis.campaign.claim_keys`); '' for a decided
-    claim, :data:`NOT_PLANNED` if no tier names it."""
+    its campaign names (:func:`polysusp.analysis.campaign.claim_keys`), matched at any N
+    (``equivalent_normal_a0.20_N400_eta_r`` plans ``equivalent_normal_a0.20_eta_r``); '' for
+    a decided claim, :data:`NOT_PLANNED` if no tier names it."""
     if verdict in ("reproduced", "contradicted"):
         return ""
-    tiers = [t for t, keys in plans.items() if key in keys]
-    return "; ".join(f"{t} (target claim_{key})" for t in tiers) or NOT_PLANNED
+    found = [(t, k) for t, keys in plans.items() for k in keys if _at_any_n(k) == _at_any_n(key)]
+    return "; ".join(f"{t} (target claim_{k})" for t, k in found) or NOT_PLANNED
+
+
+def _at_any_n(key: str) -> str:
+    """A claim key without its cases' particle numbers (``_N400``): a tier that decides a
+    claim at another N plans it too. A final ``_N2`` (the quantity of an equivalence row)
+    goes as well, on both sides alike, so it still matches only N2 rows."""
+    return re.sub(r"_N\d+(?=_|$)", "", key)
 
 
 def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2, 3, 4),
