@@ -360,17 +360,23 @@ def test_claims_on_run_files(rheo_fits):
     assert ln["verdict"] == "reproduced" and ln["our_value"] > 5 * ln["error"]
 
 
-def test_finite_size_rows(tmp_path):
+def rheology_of_runs(tmp_path, cases_n, phis=(0.5, 0.6)):
+    """The rheology dataset of one synthetic run per (case, N) and phi (same truth at any N)."""
     from polysusp.analysis.campaign import run_path
     from polysusp.analysis.synthetic import write_synthetic_run
 
     files = []
-    for case, n in (("normal_a0.20", 30), ("normal_a0.20_N60", 60), ("mono", 30)):
-        for phi in (0.5, 0.6):
+    for case, n in cases_n:
+        for phi in phis:
             p = tmp_path / run_path(case, phi, 1, root="runs")
             write_synthetic_run(p, case, phi, 1, n_particles=n, strain=4.0, noise=0.03)
             files.append(str(p))
-    rheo = ag.build_rheology(files)
+    return ag.build_rheology(files)
+
+
+def test_finite_size_rows(tmp_path):
+    rheo = rheology_of_runs(tmp_path, (("normal_a0.20", 30), ("normal_a0.20_N60", 60),
+                                       ("mono", 30)))
     rows = {r["claim"]: r for r in claims.claims_table(rheo, fitting.fit_rheology(rheo))}
     row = rows["normal_a0.20_N60 vs normal_a0.20: eta_r difference at N=60"]
     # same synthetic truth at both N: the difference is noise only
@@ -406,17 +412,8 @@ def test_equivalents_are_paired_at_the_same_n(tmp_path):
     """A polydisperse case is compared with its equivalent at its own N: with the
     equivalent run only at N = 60, the base N = 30 case has no equivalence row, the N = 60
     repeat has, keyed by its name."""
-    from polysusp.analysis.campaign import run_path
-    from polysusp.analysis.synthetic import write_synthetic_run
-
-    files = []
-    for case, n in (("normal_a0.20", 30), ("normal_a0.20_N60", 60),
-                    ("eqbi_normal_a0.20_N60", 60), ("mono", 30)):
-        for phi in (0.5, 0.6):
-            p = tmp_path / run_path(case, phi, 1, root="runs")
-            write_synthetic_run(p, case, phi, 1, n_particles=n, strain=4.0, noise=0.03)
-            files.append(str(p))
-    rheo = ag.build_rheology(files)
+    rheo = rheology_of_runs(tmp_path, (("normal_a0.20", 30), ("normal_a0.20_N60", 60),
+                                       ("eqbi_normal_a0.20_N60", 60), ("mono", 30)))
     keys = {r["key"]: r for r in claims.claims_table(rheo, fitting.fit_rheology(rheo))}
     assert "equivalent_normal_a0.20_N60_eta_r" in keys
     assert not any(k.startswith("equivalent_normal_a0.20_") and "N60" not in k for k in keys)
