@@ -31,7 +31,9 @@ EQUIVALENT_FAMILIES = ("eqbi_normal", "eqbi_lognormal")
 _DELTA = r"\d+(?:\.\d+)?"
 _TWO_DECIMALS = r"\d\.\d\d"
 _POLY = r"(?:normal|lognormal)_a" + _TWO_DECIMALS
-_N = r"(?:_N\d+)?"
+#: the particle-number suffix of a case name run at another N than the tier's (``_N400``)
+N_SUFFIX = r"_N\d+"
+_N = rf"(?:{N_SUFFIX})?"
 
 #: wildcard constraint of every case name (simulate rules)
 CASE_PATTERN = rf"(?:mono|bi_d{_DELTA}_z{_TWO_DECIMALS}|(?:eqbi_)?{_POLY}){_N}"

@@ -42,6 +42,7 @@ from functools import partial
 import numpy as np
 import xarray as xr
 
+from ..case import N_SUFFIX
 from ..errors import UserError
 from ..markup import tex_escape
 from ..stats import LEVEL, welch_dof
@@ -547,7 +548,7 @@ def _at_any_n(key: str) -> str:
     """A claim key without its cases' particle numbers (``_N400``): a tier that decides a
     claim at another N plans it too. A final ``_N2`` (the quantity of an equivalence row)
     goes as well, on both sides alike, so it still matches only N2 rows."""
-    return re.sub(r"_N\d+(?=_|$)", "", key)
+    return re.sub(rf"{N_SUFFIX}(?=_|$)", "", key)
 
 
 def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2, 3, 4),
