@@ -17,17 +17,21 @@ def test_choose_runs_prefers_requested_then_nearest():
     assert c["poly"] == ("normal_a0.20", 0.6, 1) and c["eqbi"] == ("eqbi_normal_a0.20", 0.6, 1)
     assert c["notes"] == [] and c["labels"] == (r"normal, $\alpha = 0.20$", "equivalent bidisperse")
     c = il.choose_runs(runs[2:], "normal", 0.2, 0.6)
-    assert c["poly"] == ("normal_a0.10", 0.55, 1) and "not in this tier" in c["notes"][0]
+    assert c["poly"] == ("normal_a0.10", 0.55, 1) and "not both in this tier" in c["notes"][0]
     with pytest.raises(UserError, match="equivalent bidisperse"):
         il.choose_runs(runs[-1:], "normal", 0.2, 0.6)
 
 
-def test_choose_runs_skips_finite_size_repeats_and_other_families_come_last():
+def test_choose_runs_takes_finite_size_repeats_last_and_other_families_before_them():
     runs = [("normal_a0.20_N2000", 0.6, 1), ("eqbi_normal_a0.20_N2000", 0.6, 1),
             ("lognormal_a0.30", 0.6, 1), ("eqbi_lognormal_a0.30", 0.6, 1)]
     c = il.choose_runs(runs, "normal", 0.2, 0.6)
     assert c["poly"] == ("lognormal_a0.30", 0.6, 1)
     assert c["labels"][0] == r"log-normal, $\alpha = 0.30$"
+    c = il.choose_runs(runs[:2] + [("lognormal_a0.30", 0.6, 1)], "normal", 0.2, 0.6)
+    assert c["poly"] == ("normal_a0.20_N2000", 0.6, 1)
+    assert c["eqbi"] == ("eqbi_normal_a0.20_N2000", 0.6, 1)
+    assert "normal_a0.20 at phi = 0.6 and its equivalent not both" in c["notes"][0]
 
 
 def _runs(synthetic_campaign):

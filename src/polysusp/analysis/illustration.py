@@ -28,27 +28,29 @@ def choose_runs(runs, family: str = "normal", alpha: float = 0.2, phi: float = 0
                 seed: int | None = None) -> dict:
     """Pick the two runs of the figure from ``runs`` (tuples case, phi, seed of a campaign):
     ``<family>_a<alpha>`` and ``eqbi_<family>_a<alpha>`` at ``phi`` and the same seed (the
-    smallest, unless ``seed``). When the tier lacks them, the nearest available pair (same
-    family first, then the other family; closest alpha, then phi) with a note. Returns
+    smallest, unless ``seed``). When the tier lacks them, the nearest available pair (the
+    campaign's own N first, then a case with an ``_N<n>`` suffix; same family, then the other;
+    closest alpha, then phi) with a note. Returns
     {poly: (case, phi, seed), eqbi: (...), labels, notes}; UserError if no pair exists."""
     have = {(str(c), round(float(p), 4), int(s)) for c, p, s in runs}
     pairs = []
     for c, p, s in have:
         info = Case.parse(c)
-        if info.family not in ("normal", "lognormal") or info.n is not None:
+        if info.family not in ("normal", "lognormal"):
             continue
         if (info.as_equivalent().name, p, s) in have and (seed is None or s == seed):
-            pairs.append((info.family != family, abs(info.alpha - alpha), abs(p - phi),
-                          s, c, p))
+            pairs.append((info.n is not None, info.family != family, abs(info.alpha - alpha),
+                          abs(p - phi), s, c, p))
     if not pairs:
         raise UserError("the campaign has no polydisperse run with its equivalent bidisperse "
                         "run at the same phi and seed; figure 1 needs one (campaign config)")
-    _, _, _, s, c, p = min(pairs)
+    *_, s, c, p = min(pairs)
     info = Case.parse(c)
     notes = []
     want = Case(family, alpha=alpha).name
     if c != want or abs(p - phi) > 1e-9:
-        notes.append(f"{want} at phi = {phi:g} not in this tier; shown: {c} at phi = {p:g}")
+        notes.append(f"{want} at phi = {phi:g} and its equivalent not both in this tier; "
+                     f"shown: {c} at phi = {p:g}")
     name = "log-normal" if info.family == "lognormal" else "normal"
     return {"poly": (c, p, s), "eqbi": (info.as_equivalent().name, p, s), "notes": notes,
             "labels": (rf"{name}, $\alpha = {info.alpha:.2f}$", "equivalent bidisperse")}
