@@ -1,5 +1,5 @@
 """polysusp.files: atomic writes keep the old file on any failure, storage errors and corrupt
-inputs become one line naming the file (issue 16)."""
+inputs become one line naming the file."""
 
 import errno
 import io
@@ -114,3 +114,23 @@ def test_exit_on_user_error_prints_one_line():
     with exit_on_user_error(log):  # nothing raised: nothing printed
         pass
     assert log.getvalue().count("\n") == 1
+
+
+def test_digest_names_each_file_and_changes_with_its_contents(tmp_path):
+    import hashlib
+
+    a, b = tmp_path / "src" / "a.py", tmp_path / "src" / "b.py"
+    a.parent.mkdir()
+    a.write_text("x = 1\n")
+    b.write_text("y = 2\n")
+    out = tmp_path / "d" / "sources.sha256"
+    files.write_digest([a, b], out, root=tmp_path)
+    first = out.read_text()
+    assert first.splitlines() == [f"{hashlib.sha256(b'x = 1' + bytes([10])).hexdigest()}  src/a.py",
+                                  f"{hashlib.sha256(b'y = 2' + bytes([10])).hexdigest()}  src/b.py"]
+    files.write_digest([a, b], out, root=tmp_path)
+    assert out.read_text() == first
+    b.write_text("y = 3\n")
+    files.write_digest([a, b], out, root=tmp_path)
+    assert out.read_text().splitlines()[0] == first.splitlines()[0]
+    assert out.read_text().splitlines()[1] != first.splitlines()[1]

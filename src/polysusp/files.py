@@ -8,6 +8,8 @@ The lowest layer (it imports nothing of polysusp but :mod:`.errors`), used by ``
   intact until the new one is complete, fsynced and renamed over it.
 * A write that fails for lack of space (or permission) raises :class:`OutputError`: one
   sentence naming the path and the cause, what is intact and what to do.
+* :func:`write_digest` writes the sha256 of a set of files, one line each: a workflow rule
+  declares that one file as input instead of the whole set (the sources of a stage).
 * :func:`read_netcdf` loads a netCDF file fully into memory; a missing, truncated or garbled
   file raises :class:`InputFileError` naming the file, what is wrong and how to regenerate it.
 """
@@ -127,6 +129,20 @@ def write_netcdf(ds, path, **kwargs) -> Path:
     """Atomically write the xarray dataset ``ds`` to ``path`` (netCDF4 engine)."""
     kwargs.setdefault("engine", "netcdf4")
     return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, **kwargs))
+
+
+def write_digest(paths, out, root=None) -> Path:
+    """Write ``out`` atomically: one line ``<sha256>  <path>`` per file of ``paths`` in the
+    order given, each path relative to ``root`` when given. The same files with the same
+    contents give the same bytes."""
+    import hashlib
+
+    lines = []
+    for path in map(Path, paths):
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+        name = path.relative_to(root) if root is not None else path
+        lines.append(f"{digest}  {name.as_posix()}\n")
+    return write_text(out, "".join(lines))
 
 
 def regenerate_hint(path) -> str:

@@ -33,16 +33,18 @@ TINY_PSD = {
 
 
 def run_snakemake(tmp_path, config: dict, targets: list[str], extra_args: list[str] | None = None,
-                  check: bool = True, cores: int = 2, base: str | None = "smoke"
-                  ) -> subprocess.CompletedProcess:
-    """Run Snakemake on ``targets`` in ``tmp_path`` with ``config`` on top of the default tier."""
+                  check: bool = True, cores: int = 2, base: str | None = "smoke",
+                  snakefile: Path = SNAKEFILE) -> subprocess.CompletedProcess:
+    """Run Snakemake on ``targets`` in ``tmp_path`` with ``config`` on top of the default tier
+    (``snakefile``: the repository's, or a copy of the repository)."""
     tmp_path = Path(tmp_path)
     cfg = tmp_path / "test-config.yaml"
     cfg.write_text(yaml.safe_dump(config, sort_keys=False))
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(SNAKEFILE),
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(snakefile),
            "--directory", str(tmp_path), "--cores", str(cores), "--nocolor",
            *(extra_args or []), *targets, "--configfile",
-           *([str(REPO / "config" / f"{base}.yaml")] if base else []), str(cfg)]
+           *([str(Path(snakefile).parent / "config" / f"{base}.yaml")] if base else []),
+           str(cfg)]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900, check=False)
     if check and proc.returncode != 0:
         tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-40:])

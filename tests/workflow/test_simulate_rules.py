@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from .conftest import TINY_PSD, run_snakemake
+from .conftest import REPO, TINY_PSD, run_snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -63,3 +63,30 @@ def test_run_outside_campaign_is_refused(workdir):
                          extra_args=["-n"], check=False)
     assert proc.returncode != 0
     assert "not in the campaign" in proc.stdout + proc.stderr
+
+
+
+def test_runs_depend_on_one_digest_of_their_sources(workdir):
+    digest = workdir / "results/sources/sim+psd+errors+cli+stats.sha256"
+    names = [line.split("  ")[1] for line in digest.read_text().splitlines()]
+    assert "src/polysusp/sim/engine.py" in names and "src/polysusp/case.py" in names
+    assert "src/polysusp/stats.py" in names and not any("analysis" in n for n in names)
+
+
+def test_a_source_edit_reruns_the_runs_through_its_digest(tmp_path):
+    import shutil
+
+    repo = tmp_path / "repo"  # a copy of the repository, whose sources the test may edit
+    shutil.copytree(REPO, repo, ignore=lambda d, names: [
+        n for n in names if n in (".git", ".venv", "results", ".snakemake", "tests", "__pycache__")])
+    work = tmp_path / "work"
+    work.mkdir()
+    runs = RUNS[:1]
+    run_snakemake(work, CONFIG, runs, snakefile=repo / "Snakefile")
+    engine = repo / "src/polysusp/sim/engine.py"
+    engine.touch()  # newer, same contents: nothing to redo
+    out = run_snakemake(work, CONFIG, runs, ["-n"], snakefile=repo / "Snakefile").stdout
+    assert "Nothing to be done" in out
+    engine.write_text(engine.read_text() + "\n# edited\n")
+    out = run_snakemake(work, CONFIG, runs, ["-n"], snakefile=repo / "Snakefile").stdout
+    assert "rule source_digest" in out and "rule simulate" in out

@@ -4,8 +4,10 @@
 #   stops the run with one line naming the key, exit status 2. Defaults are filled in.
 # - Preflight: what the config names and what the jobs to run need is checked before any job.
 # - ALL_TARGETS: every stage appends its final outputs; `rule all` in the Snakefile collects them.
-# - package_sources(*subpackages): the package's .py files, declared as inputs of the rules that
-#   call them (Snakemake does not track imported modules).
+# - package_sources(*subpackages): the digest of the package's .py files (rule source_digest),
+#   declared as input of the rules that call them (Snakemake does not track imported modules).
+#   One digest file instead of ~40 sources per job: the scheduler stats every input of every
+#   ready job each second, which cost a quarter of a core through a tier.
 # - CAMPAIGN, SIM, SIM_JOBS, RUN_FILES (the simulation grid) and the dataset paths.
 # - Size-distribution helpers (PSD_*, psd_*): case names and parameters of workflow/rules/psd.smk.
 # A name used by more than one stage file is defined here, so that no stage file reads the
@@ -88,7 +90,7 @@ def config_guarded(input_function):
     return guarded
 
 
-def package_sources(*subpackages):
+def source_files(*subpackages):
     """Absolute paths of the .py files of polysusp subpackages (or modules) named, and of
     the case grammar (polysusp/case.py) that every stage uses; ``analysis`` brings the
     time-series statistics (polysusp/stats.py) it is built on."""
@@ -102,6 +104,28 @@ def package_sources(*subpackages):
         else:
             files.append(str(path.with_suffix(".py")))
     return list(dict.fromkeys(files))
+
+
+def package_sources(*subpackages):
+    """``[path]`` of the digest of :func:`source_files` (``results/sources/<names>.sha256``,
+    names joined by ``+``, ``/`` spelled ``.``): it is rewritten, and the rules that declare it
+    rerun, whenever one of those files is newer than it."""
+    names = "+".join(name.replace("/", ".") for name in subpackages)
+    return [f"results/sources/{names}.sha256"]
+
+
+rule source_digest:
+    input:
+        lambda wc: source_files(*(n.replace(".", "/") for n in wc.names.split("+"))),
+    output:
+        "results/sources/{names}.sha256",
+    wildcard_constraints:
+        names=r"[\w.+]+",
+    localrule: True
+    run:
+        from polysusp.files import write_digest
+
+        write_digest(input, output[0], root=REPO)
 
 
 # ------------------------------------------------------------------ campaign and datasets
