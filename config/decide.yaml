@@ -82,7 +82,7 @@ campaign:
       lognormal: {alpha: [0.05, 0.10]}
       phi: [0.55]
       n_particles: 1000
-      seeds: [1, 2, 3, 4]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # 4 seeds left 3 of 4 undecided
       claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
                equal_mono_lognormal_a0.10]
     - name: equivalents        # polydisperse equal to its equivalent bidisperse system, at

@@ -439,6 +439,15 @@ def test_undecided_rows_say_which_tier_plans_them():
                              ) == "d (target claim_equivalent_normal_a0.20_N400_N2)"
     assert claims.planned_in("equivalent_lognormal_a0.30_eta_r", "inconclusive", at_400
                              ) == claims.NOT_PLANNED
+    # in the planning tier's own table the planned row is the claim: its repeat at another
+    # N (a finite-size case) is not planned by it
+    own = {"decide tier": ["predicted_phi_m_normal_a0.20"]}
+    assert claims.planned_in("predicted_phi_m_normal_a0.20_N400", "not run", own,
+                             ["predicted_phi_m_normal_a0.20", "predicted_phi_m_normal_a0.20_N400"]
+                             ) == claims.NOT_PLANNED
+    assert claims.planned_in("predicted_phi_m_normal_a0.20", "inconclusive", own,
+                             ["predicted_phi_m_normal_a0.20"]
+                             ) == "decide tier (target claim_predicted_phi_m_normal_a0.20)"
     rheo = synthetic.rheology(noise=0.0)
     rows = claims.claims_table(rheo, fitting.fit_rheology(rheo),
                                plans={"decide tier": ["phi_m_mono"]})

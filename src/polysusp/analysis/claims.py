@@ -533,14 +533,18 @@ def definitions(rheology: xr.Dataset, deltas=(2, 3, 4), collapse_tolerance: floa
             zeta_rows[-1], collapse_claim(collapse_tolerance)]
 
 
-def planned_in(key: str, verdict: str, plans: dict[str, str]) -> str:
+def planned_in(key: str, verdict: str, plans: dict[str, str], table_keys=()) -> str:
     """Where an undecided claim is planned: ``plans`` maps a tier's name to the claim keys
     its campaign names (:func:`polysusp.analysis.campaign.claim_keys`), matched at any N
-    (``equivalent_normal_a0.20_N400_eta_r`` plans ``equivalent_normal_a0.20_eta_r``); '' for
-    a decided claim, :data:`NOT_PLANNED` if no tier names it."""
+    (``equivalent_normal_a0.20_N400_eta_r`` plans ``equivalent_normal_a0.20_eta_r``) unless
+    the planned key is itself a row of this table (``table_keys``): then that row is the
+    claim, and another N of it is not planned by it. '' for a decided claim,
+    :data:`NOT_PLANNED` if no tier names it."""
     if verdict in ("reproduced", "contradicted"):
         return ""
-    found = [(t, k) for t, keys in plans.items() for k in keys if _at_any_n(k) == _at_any_n(key)]
+    table_keys = set(table_keys)
+    found = [(t, k) for t, keys in plans.items() for k in keys
+             if k == key or (k not in table_keys and _at_any_n(k) == _at_any_n(key))]
     return "; ".join(f"{t} (target claim_{k})" for t, k in found) or NOT_PLANNED
 
 
@@ -558,8 +562,9 @@ def claims_table(rheo: xr.Dataset, fits: xr.Dataset, phi: float = 0.6, deltas=(2
     inputs = Inputs(rheo, fits, phi)
     claims = definitions(rheo, deltas, collapse_tolerance) + list(extra)
     rows = [c.row(inputs) for c in claims]
+    keys = [r["key"] for r in rows]
     for r in rows:
-        r["planned_in"] = planned_in(r["key"], r["verdict"], plans or {})
+        r["planned_in"] = planned_in(r["key"], r["verdict"], plans or {}, keys)
     assert all(r["verdict"] in VERDICTS for r in rows)
     return rows
 
