@@ -65,9 +65,9 @@ paper:
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
 # Default tier: what an hour and a half on 2 cores can decide, and every figure drawn from it
 # (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
-# rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi = 0.6 where a verdict
+# rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi 0.58-0.6 where a verdict
 # rests on the point (polysusp.stats: one run there can sit in one long-lived state). The
-# monodisperse runs at N = 400 with 2 seeds or more: at N = 400 about a third of them order
+# monodisperse runs at N = 400 with 3 seeds or more: at N = 400 about a third of them order
 # into layers, and a layered run leaves its point's mean (README, "Layering"); N = 1000 costs
 # 3-9x more and still layers at phi >= 0.58 (docs/measurements.md). The phi_m map of
 # `polysusp predict` comes from mono and delta 2, 3, 4 at zeta 0.65; its near-monodisperse
@@ -105,12 +105,12 @@ campaign:
       mono: true
       n_particles: 400
       phi: [0.58]
-      seeds: [1, 2]          # seed 1 layers (S_y 8.5): a second seed keeps the point disordered
+      seeds: [1, 2, 3]       # seed 1 layers (S_y 8.5): two disordered seeds left
     - name: mono_dilute
       mono: true
       n_particles: 400
       phi: [0.45, 0.50, 0.54]
-      seeds: [1, 2]          # as mono_curve (seed 1 at 0.50 layers, S_y 7.4)
+      seeds: [1, 2, 3]       # as mono_curve (at 0.50 seeds 1 and 2 layer, S_y 7.4, 8.8)
       target_error: 0.05
       max_strain: 8.0
     - name: decisions        # phi_m rising with delta, the collapse, the delta = 4 minimum
@@ -124,6 +124,7 @@ campaign:
     - name: collapse         # eta_r vs phi and phi/phi_m at zeta = 0.65 (with the two above)
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
       phi: [0.58]
+      seeds: [1, 2, 3]       # with one seed phi_m rising with delta fell just short
     - name: collapse_dilute
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
       phi: [0.45, 0.50, 0.54]
