@@ -122,6 +122,9 @@ rule source_digest:
     wildcard_constraints:
         names=r"[\w.+]+",
     localrule: True
+    resources:
+        mem_mb=200,
+        runtime=1,
     run:
         from polysusp.files import write_digest
 
