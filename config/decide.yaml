@@ -4,8 +4,8 @@
 # config/config.yaml. Every point a verdict at phi >= 0.58 rests on has three seeds or more
 # (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
 # delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
-# into layers; at N = 1000 the monodisperse box still does at phi >= 0.58 (3 of its first 8
-# runs there, 2 of 4 at phi 0.6; docs/measurements.md). A layered run is left out of its
+# into layers; at N = 1000 about half still do (mono: 3 of its first 8 runs at phi >= 0.58,
+# 8 of 12 at 0.55; docs/measurements.md). A layered run is left out of its
 # point's mean (polysusp.analysis.aggregate.averaged_seeds), so the near-monodisperse points at
 # phi >= 0.58 have a fourth seed, and the mono reference at phi 0.6 seven. The reductions at phi = 0.6 set N = 200
 # polydisperse runs against that N = 1000 reference; the finite-size group (the central cases at
@@ -82,7 +82,7 @@ campaign:
       lognormal: {alpha: [0.05, 0.10]}
       phi: [0.55]
       n_particles: 1000
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # 4 seeds left 3 of 4 undecided
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # half layer here: 4-9 disordered
       claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
                equal_mono_lognormal_a0.10]
     - name: equivalents        # polydisperse equal to its equivalent bidisperse system, at
