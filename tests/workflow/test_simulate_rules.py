@@ -65,7 +65,6 @@ def test_run_outside_campaign_is_refused(workdir):
     assert "not in the campaign" in proc.stdout + proc.stderr
 
 
-
 def test_runs_depend_on_one_digest_of_their_sources(workdir):
     digest = workdir / "results/sources/sim+psd+errors+cli+stats.sha256"
     names = [line.split("  ")[1] for line in digest.read_text().splitlines()]

@@ -7,7 +7,7 @@
 # - package_sources(*subpackages): the digest of the package's .py files (rule source_digest),
 #   declared as input of the rules that call them (Snakemake does not track imported modules).
 #   One digest file instead of ~40 sources per job: the scheduler stats every input of every
-#   ready job each second, which cost a quarter of a core through a tier.
+#   ready job at each of its passes (docs/measurements.md).
 # - CAMPAIGN, SIM, SIM_JOBS, RUN_FILES (the simulation grid) and the dataset paths.
 # - Size-distribution helpers (PSD_*, psd_*): case names and parameters of workflow/rules/psd.smk.
 # A name used by more than one stage file is defined here, so that no stage file reads the
