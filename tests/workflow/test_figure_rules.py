@@ -17,6 +17,7 @@ FIGURES = ["illustration", "eta_zeta", "bidisperse_rheology", "pair_distribution
            "collapse_poly", "poly_rheology", "particle_stress"]
 #: the figure rules, and the rule that builds figure 1's dataset from the two run files
 RULES = [f"fig_{name}" for name in FIGURES] + ["aggregate_illustration"]
+ALLOWED = [*RULES, "source_digest"]  # the rules' package sources enter as one digest file
 CONFIG = {"tier": "smoke"}
 
 
@@ -45,7 +46,7 @@ def place_datasets(root):
 def workdir(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("figures_stage")
     place_datasets(tmp)
-    run_snakemake(tmp, CONFIG, RULES, extra_args=["--allowed-rules", *RULES, "--nocolor"])
+    run_snakemake(tmp, CONFIG, RULES, extra_args=["--allowed-rules", *ALLOWED, "--nocolor"])
     return tmp
 
 
@@ -71,7 +72,7 @@ def test_missing_data_is_noted_in_log(workdir):
 
 
 def test_report_has_every_figure_caption(workdir):
-    run_snakemake(workdir, CONFIG, RULES, extra_args=["--allowed-rules", *RULES, "--report",
+    run_snakemake(workdir, CONFIG, RULES, extra_args=["--allowed-rules", *ALLOWED, "--report",
                                                       "results/report.html", "--nocolor"])
     html = (workdir / "results" / "report.html").read_text(errors="replace")
     for number in ("1", "2", "3", "4", "5", "7", "9", "10"):

@@ -28,7 +28,7 @@ INPUTS = {"figures": "/results/figures", "tables": "/results/tables",
           "generated": "/results/paper/generated"}
 
 RULES = ["paper", "paper_snippets", "paper_tables", "table_phi_m", "table1", "table2",
-         "psd_sample"]
+         "psd_sample", "source_digest"]  # source_digest: the rules' package sources as one file
 CONFIG = {"tier": "smoke", "psd": TINY_PSD}
 
 
