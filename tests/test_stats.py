@@ -88,7 +88,10 @@ def test_too_few_samples_is_a_user_error():
 def test_t_factor():
     assert t_factor(math.inf) == pytest.approx(2.0)
     assert LEVEL == pytest.approx(0.9545, abs=1e-4)
-    assert t_factor(2) == pytest.approx(sst.t.ppf(0.5 + LEVEL / 2, 2))
+    # the same quantiles as scipy.stats, to the last bit (stats uses scipy.special directly)
+    for dof in (1, 1.5, 2, 3, 4.3, 12.9, 31, 1e4):
+        assert t_factor(dof) == sst.t.ppf(0.5 + LEVEL / 2, dof)
+    assert t_factor(math.inf) == sst.norm.ppf(0.5 + LEVEL / 2)
     assert t_factor(2) > t_factor(10) > t_factor(1000) > 2.0
     assert t_factor(0.0) == math.inf
 

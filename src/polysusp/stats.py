@@ -34,7 +34,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats as _sst
+from scipy import special as _special  # the quantiles scipy.stats.t/norm.ppf use, without
+# importing scipy.stats (about 0.6 s of every process's start-up)
 
 from .errors import UserError
 
@@ -93,8 +94,8 @@ def t_factor(dof: float, level: float = LEVEL) -> float:
     if not dof >= 1.0:
         return math.inf
     if math.isinf(dof):
-        return float(_sst.norm.ppf(0.5 + level / 2.0))
-    return float(_sst.t.ppf(0.5 + level / 2.0, dof))
+        return float(_special.ndtri(0.5 + level / 2.0))
+    return float(_special.stdtrit(dof, 0.5 + level / 2.0))
 
 
 def welch_dof(errors, dofs) -> float:
