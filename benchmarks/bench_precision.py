@@ -66,6 +66,7 @@ CASES = {  # name: (radius options for `polysusp simulate` or "psd", N, phi)
     "bi3_500": (["--bidisperse", "3", "0.65"], 500, 0.6),
     "logn1000": ("psd", 1000, 0.6),
     "smoke": (["--mono"], 60, 0.45),  # seconds: to test the script itself
+    "lfdem_start": (["--bidisperse", "2", "0.65"], 500, 0.58),  # bench_start.py's start
 }
 
 

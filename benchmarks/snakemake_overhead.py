@@ -1,7 +1,7 @@
 """CPU of Snakemake's own process through a tier, for two or more revisions of the workflow.
 
 Usage: python benchmarks/snakemake_overhead.py REV [REV ...] [--configfile config/smoke.yaml]
-       [--jobs 2] [--keep DIR]
+       [--jobs 2] [--keep DIR] [--args "SNAKEMAKE OPTIONS" ...]
 
 For each git revision (of this repository), one after the other in this invocation: a fresh
 clone at that revision in a temporary folder, then ``python -m snakemake -j<jobs> --configfile
@@ -12,6 +12,9 @@ sampled every 0.2 s; the process tree's CPU comes from ``getrusage(RUSAGE_CHILDR
 ends, the runs' from the run files' ``cpu_seconds``. Prints one line per revision: wall [s],
 Snakemake's own CPU [s] and its share of a core, process-tree CPU [s], run-file CPU [s].
 
+With ``--args``, every revision runs once per option string given (``""`` for none), e.g.
+``--args "" "--max-jobs-per-timespan 100000/1h"`` to measure Snakemake's job rate limiter.
+
 Needs a quiet machine: wall time includes any other load; the CPU columns do not.
 """
 
@@ -19,8 +22,10 @@ from __future__ import annotations
 
 import argparse
 import glob
+import itertools
 import os
 import resource
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -50,14 +55,14 @@ def run_files_cpu(results: Path) -> float:
     return total
 
 
-def measure(rev: str, configfile: str, jobs: int, folder: Path) -> dict:
-    clone = folder / rev.replace("/", "_")
+def measure(rev: str, configfile: str, jobs: int, folder: Path, extra: str = "") -> dict:
+    clone = folder / f"{rev.replace('/', '_')}_{len(list(folder.iterdir()))}"
     subprocess.run(["git", "clone", "-q", "--no-hardlinks", str(REPO), str(clone)], check=True)
     subprocess.run(["git", "-C", str(clone), "checkout", "-q", rev], check=True)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", f"-j{jobs}", "--nocolor",
-                             "--configfile", configfile], cwd=clone,
+                             *shlex.split(extra), "--configfile", configfile], cwd=clone,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     last = 0.0
     while proc.poll() is None:
@@ -67,7 +72,7 @@ def measure(rev: str, configfile: str, jobs: int, folder: Path) -> dict:
     wall = time.monotonic() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     tree = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return {"rev": rev, "rc": proc.returncode, "wall": wall, "own": last, "tree": tree,
+    return {"rev": rev, "args": extra, "rc": proc.returncode, "wall": wall, "own": last, "tree": tree,
             "runs": run_files_cpu(clone / "results")}
 
 
@@ -77,16 +82,18 @@ def main(argv=None) -> int:
     ap.add_argument("--configfile", default="config/smoke.yaml")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--keep", type=Path, default=None, help="keep the clones in this folder")
+    ap.add_argument("--args", nargs="+", default=[""],
+                    help="Snakemake options, one string per variant (default: none)")
     args = ap.parse_args(argv)
     os.environ["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"
     with tempfile.TemporaryDirectory(prefix="smk_overhead_") as tmp:
         folder = args.keep or Path(tmp)
         folder.mkdir(parents=True, exist_ok=True)
-        print(f"{'revision':>12} {'rc':>3} {'wall s':>8} {'snakemake s':>12} {'of a core':>10}"
+        print(f"{'revision':>12} {'options':>40} {'rc':>3} {'wall s':>8} {'snakemake s':>12} {'of a core':>10}"
               f" {'tree s':>8} {'run files s':>12}")
-        for rev in args.revs:
-            m = measure(rev, args.configfile, args.jobs, folder)
-            print(f"{m['rev']:>12} {m['rc']:>3} {m['wall']:8.1f} {m['own']:12.1f}"
+        for rev, extra in itertools.product(args.revs, args.args):
+            m = measure(rev, args.configfile, args.jobs, folder, extra)
+            print(f"{m['rev']:>12} {m['args']:>40} {m['rc']:>3} {m['wall']:8.1f} {m['own']:12.1f}"
                   f" {m['own'] / m['wall']:10.1%} {m['tree']:8.1f} {m['runs']:12.1f}", flush=True)
     return 0
 
