@@ -77,14 +77,20 @@ campaign:
       claims: [finite_size_normal_a0.20_N400, finite_size_lognormal_a0.30_N400,
                finite_size_bi_d2_z0.65_N400]
     - name: small_alpha        # alpha <= 0.1 equal to mono
-      mono: true
       normal: {alpha: [0.05, 0.10]}
       lognormal: {alpha: [0.05, 0.10]}
       phi: [0.55]
       n_particles: 1000
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # half layer here: 4-9 disordered
-      claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
-               equal_mono_lognormal_a0.10]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # half layer here: 5-9 disordered
+      claims: &small_alpha_claims [equal_mono_normal_a0.05, equal_mono_normal_a0.10,
+                                   equal_mono_lognormal_a0.05, equal_mono_lognormal_a0.10]
+    - name: small_alpha_mono   # their reference: two thirds of mono runs layer here
+      mono: true
+      phi: [0.55]
+      n_particles: 1000
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
+              23, 24, 25, 26, 27, 28, 29, 30]
+      claims: *small_alpha_claims
     - name: equivalents        # polydisperse equal to its equivalent bidisperse system, at
       normal: {alpha: [0.20]}  # N = 400: at N = 200 the log-normal 0.3 sample ran 10 % above
       lognormal: {alpha: [0.30]}  # N = 400, its equivalent 2 % (docs/measurements.md)
