@@ -60,9 +60,22 @@ def _remove_finished_checkpoints():
         print(f"polysusp: removed {removed} checkpoint(s) of finished runs", file=_sys.stderr)
 
 
+def _stop_rate_limiter_timers():
+    """Cancel the pending re-evaluation timers of Snakemake's job rate limiter (one
+    threading.Timer chain per finished job, a span apart: 10 s in profiles/default), which
+    would otherwise keep the finished Snakemake process alive until the last one fires."""
+    import threading
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
 onsuccess:
     _remove_finished_checkpoints()
+    _stop_rate_limiter_timers()
 
 
 onerror:
     _remove_finished_checkpoints()
+    _stop_rate_limiter_timers()
