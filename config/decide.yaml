@@ -5,7 +5,7 @@
 # (polysusp.stats: their scatter is the error). Near-monodisperse cases (mono, alpha <= 0.10,
 # delta 1.5) run at N = 1000 as in the paper: at N = 200 and 400 about a third of them order
 # into layers; at N = 1000 about half still do (mono: 3 of its first 8 runs at phi >= 0.58,
-# 8 of 12 at 0.55; docs/measurements.md). A layered run is left out of its
+# 18 of 30 at 0.55; docs/measurements.md). A layered run is left out of its
 # point's mean (polysusp.analysis.aggregate.averaged_seeds), so the near-monodisperse points at
 # phi >= 0.58 have a fourth seed, and the mono reference at phi 0.6 seven. The reductions at phi = 0.6 set N = 200
 # polydisperse runs against that N = 1000 reference; the finite-size group (the central cases at
