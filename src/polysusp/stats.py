@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import special as _special  # the quantiles scipy.stats.t/norm.ppf use, without
-# importing scipy.stats (about 0.6 s of every process's start-up)
+# importing scipy.stats (about 0.5 s of every process's start-up)
 
 from .errors import UserError
 
