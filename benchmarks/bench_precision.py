@@ -89,6 +89,17 @@ def baseline_tree(rev: str, dest: Path) -> Path:
     return dest / "src"
 
 
+#: ``polysusp`` of the revision on PYTHONPATH (the console script would run the installed one)
+POLYSUSP = [sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())"]
+
+
+def revision_env(pythonpath: Path) -> dict:
+    """Environment of a child process that runs the revision whose ``src`` is ``pythonpath``,
+    on one thread."""
+    return dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
+                OMP_NUM_THREADS="1")
+
+
 def child_cpu(cmd, env) -> float:
     """Run ``cmd``; return its CPU time (user + system, from wait4)."""
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -108,8 +119,8 @@ def make_start(name: str, work: Path, env) -> tuple[Path, float]:
     cpu = 0.0
     if opts == "psd":
         rad = work / f"{name}_radii.nc"
-        cpu += child_cpu([sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())", "psd", "sample", "--family",
-                          "lognormal", "--alpha", "0.3", "--n", str(n), "-o", str(rad)], env)
+        cpu += child_cpu([*POLYSUSP, "psd", "sample", "--family", "lognormal", "--alpha",
+                          "0.3", "--n", str(n), "-o", str(rad)], env)
         radii = ["--radii", str(rad)]
     code = (
         "import sys, numpy as np\n"
@@ -129,8 +140,7 @@ def make_start(name: str, work: Path, env) -> tuple[Path, float]:
 
 def run_child(conf: Path, pythonpath: Path, transient: float, measure: float, out: Path,
               extra: tuple[str, ...] = ()) -> dict:
-    env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
-               OMP_NUM_THREADS="1")
+    env = revision_env(pythonpath)
     strain = round(transient + measure, 2)
     cmd = [sys.executable, str(HERE / "_precision_child.py"), str(out.with_suffix(".json")), "--",
            "--init-config", str(conf), "--strain", f"{strain:g}", "--transient", f"{transient:g}",
@@ -147,11 +157,9 @@ def run_to_target(conf: Path, pythonpath: Path, out: Path, max_strain: float,
     and achieved error."""
     import xarray as xr
 
-    env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
-               OMP_NUM_THREADS="1")
+    env = revision_env(pythonpath)
     least = CLI_TRANSIENT + 4.0
-    cmd = [sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())",
-           "simulate", "--init-config", str(conf), "--strain", f"{least:g}", "--target-error",
+    cmd = [*POLYSUSP, "simulate", "--init-config", str(conf), "--strain", f"{least:g}", "--target-error",
            f"{TARGET:g}", "--max-strain", f"{max(max_strain, least):g}", "--no-progress",
            "-o", str(out), *extra]
     cpu = child_cpu(cmd, env)
@@ -163,9 +171,8 @@ def run_to_target(conf: Path, pythonpath: Path, out: Path, max_strain: float,
 
 def warm_cache(pythonpath: Path, work: Path) -> None:
     """One tiny run so that numba compiles (or loads its cache) before anything is timed."""
-    env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1")
-    child_cpu([sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())", "simulate", "--mono", "--n", "20", "--phi", "0.3",
-               "--strain", "0.02", "--no-progress", "-o", str(work / "warm.nc")], env)
+    child_cpu([*POLYSUSP, "simulate", "--mono", "--n", "20", "--phi", "0.3", "--strain", "0.02",
+               "--no-progress", "-o", str(work / "warm.nc")], revision_env(pythonpath))
 
 
 def tau_int(x: np.ndarray, dt: float) -> float:
@@ -260,7 +267,7 @@ def main():
           + (f"; working tree with {args.new_args}" if args.new_args else ""))
     for src in (base_src, new_src):
         warm_cache(src, work)
-    env_new = dict(os.environ, PYTHONPATH=str(new_src), NUMBA_NUM_THREADS="1")
+    env_new = revision_env(new_src)
     new_args = tuple(shlex.split(args.new_args))
     results = {}
     for name in cases:

@@ -32,7 +32,8 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from bench_precision import REPO, baseline_tree, child_cpu, cpu_model, make_start  # noqa: E402
+from bench_precision import (POLYSUSP, REPO, baseline_tree, child_cpu, cpu_model,  # noqa: E402
+                             make_start, revision_env)
 
 CASE = "lfdem_start"  # bench_precision.CASES: delta 2, zeta 0.65, N = 500, phi = 0.58
 LFDEM_STIFFNESS = ("--kn", "2000", "--kt", "1000", "--no-kn-tune")
@@ -40,12 +41,9 @@ LFDEM_STIFFNESS = ("--kn", "2000", "--kt", "1000", "--no-kn-tune")
 
 def simulate_cpu(pythonpath: Path, conf: Path, strain: float, out: Path) -> float:
     """CPU [s] of one ``polysusp simulate --init-config`` process of the revision on ``pythonpath``."""
-    env = dict(os.environ, PYTHONPATH=str(pythonpath), NUMBA_NUM_THREADS="1",
-               OMP_NUM_THREADS="1")
-    cmd = [sys.executable, "-c", "import sys; from polysusp.cli import main; sys.exit(main())",
-           "simulate", "--init-config", str(conf), "--strain", f"{strain:g}", *LFDEM_STIFFNESS,
-           "--no-progress", "-o", str(out)]
-    return child_cpu(cmd, env)
+    return child_cpu([*POLYSUSP, "simulate", "--init-config", str(conf), "--strain",
+                      f"{strain:g}", *LFDEM_STIFFNESS, "--no-progress", "-o", str(out)],
+                     revision_env(pythonpath))
 
 
 def main() -> None:
@@ -66,8 +64,7 @@ def main() -> None:
         trees = {"working tree": REPO / "src"}
         for rev in args.baseline:
             trees[rev] = baseline_tree(rev, work / f"base_{rev}")
-        env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-        conf, _ = make_start(CASE, work, env)
+        conf, _ = make_start(CASE, work, revision_env(REPO / "src"))
         for name, path in trees.items():  # numba caches of every tree, untimed
             simulate_cpu(path, conf, 0.02, work / "warm.nc")
         cpu = {name: {"start-up": [], "run": []} for name in trees}

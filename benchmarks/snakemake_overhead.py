@@ -55,8 +55,7 @@ def run_files_cpu(results: Path) -> float:
     return total
 
 
-def measure(rev: str, configfile: str, jobs: int, folder: Path, extra: str = "") -> dict:
-    clone = folder / f"{rev.replace('/', '_')}_{len(list(folder.iterdir()))}"
+def measure(rev: str, configfile: str, jobs: int, clone: Path, extra: str = "") -> dict:
     subprocess.run(["git", "clone", "-q", "--no-hardlinks", str(REPO), str(clone)], check=True)
     subprocess.run(["git", "-C", str(clone), "checkout", "-q", rev], check=True)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -72,8 +71,8 @@ def measure(rev: str, configfile: str, jobs: int, folder: Path, extra: str = "")
     wall = time.monotonic() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     tree = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return {"rev": rev, "args": extra, "rc": proc.returncode, "wall": wall, "own": last, "tree": tree,
-            "runs": run_files_cpu(clone / "results")}
+    return {"rev": rev, "args": extra, "rc": proc.returncode, "wall": wall, "own": last,
+            "tree": tree, "runs": run_files_cpu(clone / "results")}
 
 
 def main(argv=None) -> int:
@@ -89,10 +88,11 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="smk_overhead_") as tmp:
         folder = args.keep or Path(tmp)
         folder.mkdir(parents=True, exist_ok=True)
-        print(f"{'revision':>12} {'options':>40} {'rc':>3} {'wall s':>8} {'snakemake s':>12} {'of a core':>10}"
-              f" {'tree s':>8} {'run files s':>12}")
-        for rev, extra in itertools.product(args.revs, args.args):
-            m = measure(rev, args.configfile, args.jobs, folder, extra)
+        print(f"{'revision':>12} {'options':>40} {'rc':>3} {'wall s':>8} {'snakemake s':>12}"
+              f" {'of a core':>10} {'tree s':>8} {'run files s':>12}")
+        for i, (rev, extra) in enumerate(itertools.product(args.revs, args.args)):
+            clone = folder / f"{i}_{rev.replace('/', '_')}"
+            m = measure(rev, args.configfile, args.jobs, clone, extra)
             print(f"{m['rev']:>12} {m['args']:>40} {m['rc']:>3} {m['wall']:8.1f} {m['own']:12.1f}"
                   f" {m['own'] / m['wall']:10.1%} {m['tree']:8.1f} {m['runs']:12.1f}", flush=True)
     return 0
