@@ -30,7 +30,7 @@ campaign:
       phi: [0.60]
       seeds: [1, 2, 3, 4, 5, 6, 7]   # half layer here: seven for three disordered
       strain: 3.0              # the scatter of the seeds is the error
-      claims: &mono_claims [zeta_min_d2, zeta_min_d4, reduction_min_d4, phi_m_mono,
+      claims: &mono_claims [reduction_min_d4, phi_m_mono,
                             phi_m_rises, collapse, reduction_normal_a0.20,
                             reduction_lognormal_a0.30, lognormal_below_normal,
                             predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
@@ -47,10 +47,25 @@ campaign:
       phi: [0.45, 0.50, 0.54]
       seeds: [1]
       claims: *curve_claims
-    - name: zeta_minimum       # position of the minimum to the paper's 0.05, and its depth
-      bidisperse: {delta: [2, 4], zeta: [0.35, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.85]}
+    - name: zeta_ends_d2       # the grid's ends: the minimum lies inside (0.35, 0.85)
+      bidisperse: {delta: [2], zeta: [0.35, 0.85]}
       phi: [0.60]
-      claims: [zeta_min_d2, zeta_min_d4, reduction_min_d4]
+      claims: [zeta_min_d2]
+    - name: zeta_ends_d4
+      bidisperse: {delta: [4], zeta: [0.35, 0.85]}
+      phi: [0.60]
+      claims: [zeta_min_d4, reduction_min_d4]
+    - name: zeta_minimum_d2    # position of the minimum to the paper's 0.05: its vertex needs
+      bidisperse: {delta: [2], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
+      phi: [0.60]              # about 2 % per point (the bottom is flat within 10 %)
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
+      claims: [zeta_min_d2]
+    - name: zeta_minimum_d4    # and its depth; a run of delta 4 scatters 2-3x more than one of
+      bidisperse: {delta: [4], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
+      phi: [0.60]              # delta 2 (its box holds 6-15 large spheres at zeta >= 0.6)
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
+              23, 24]
+      claims: [zeta_min_d4, reduction_min_d4]
     - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3, 4 at zeta = 0.65
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
       phi: [0.58, 0.60]

@@ -198,7 +198,7 @@ def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
     """A typo in a group's claims would only show after hours of runs (claim_row: 'cannot
     be formed'): every key config/decide.yaml names is a row of the claims table of its own
     runs (synthetic run files of the tier's campaign), or the prediction of one of its
-    polydisperse cases."""
+    polydisperse cases; and its own target's runs give it a value (not "not run")."""
     from pathlib import Path
 
     import yaml
@@ -232,4 +232,5 @@ def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
                               tier="decide")
         rows = claims_table(part, fit_rheology(part, min_points=3),
                             deltas=tuple(cfg["campaign"]["claims"]["deltas"]))
-        assert key in {r["key"] for r in rows}, key
+        row = {r["key"]: r for r in rows}.get(key)
+        assert row is not None and row["verdict"] != "not run", key

@@ -164,6 +164,18 @@ def test_missing_data_not_run():
     assert row["verdict"] == "not run"
 
 
+def test_zeta_min_rests_on_the_bidisperse_points_alone(paper_rows):
+    """Without the monodisperse runs the vertex is the same and still decided; the reduction
+    at the minimum, a ratio to mono, is not run."""
+    rows = table(world(paper_law, 0.002, cases=[c for c in CASES if c != "mono"]))
+    for d in (2, 3, 4):
+        key = f"zeta at the eta_r minimum, delta={d}, phi=0.60"
+        assert rows[key]["verdict"] == "reproduced"
+        assert rows[key]["our_value"] == paper_rows[key]["our_value"]
+    assert rows["eta_r reduction from mono at the zeta minimum, delta=4, phi=0.60"][
+        "verdict"] == "not run"
+
+
 def test_every_row_states_null_criterion_and_needed_error(paper_rows):
     for r in paper_rows.values():
         assert set(r) == set(claims.COLUMNS) and r["verdict"] in VERDICTS

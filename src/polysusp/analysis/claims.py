@@ -14,9 +14,10 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
 
 - reduction ``1 - eta_r / eta_r(mono)``, error from the interval of ln(eta_r / eta_r(mono))
   (:func:`reduction`; first-order for small errors);
-- zeta of the eta_r minimum: :func:`zeta_min` (parabola in ln eta_r fitted to the lowest
-  point, its neighbours and the points within 0.15 of it; the interval is that of the
-  redrawn vertices themselves, each point drawn from Student t with its degrees of freedom);
+- zeta of the eta_r minimum: :func:`zeta_min` of the bidisperse points (parabola in ln eta_r
+  fitted to the lowest point, its neighbours and the points within 0.15 of it; the interval
+  is that of the redrawn vertices themselves, each point drawn from Student t with its
+  degrees of freedom);
 - "equal" claims (small alpha vs mono, polydisperse vs equivalent bidisperse, N repeats):
   the mean over phi of ``ln(a / b)`` (:func:`log_ratio`), null ``|ln(a / b)| >= ln 1.1``;
 - orderings: the step between neighbours with the smallest step / error, with its error;
@@ -268,17 +269,14 @@ def _caution(inp: Inputs) -> str:
     return ""
 
 
-def _curve(inp: Inputs, delta: float) -> dict | None:
-    """eta_r(zeta) at delta closed by mono, or None without mono or two bidisperse points."""
-    c = select.zeta_curve(inp.rheology, delta, inp.phi)
-    if np.sum(c["zeta"] == 0.0) != 1 or c["zeta"].size < 4:
-        return None
-    return c
-
-
 def zeta_of_minimum(inp: Inputs, delta: float) -> Estimate:
-    c = _curve(inp, delta)
-    if c is None:
+    """:func:`zeta_min` of the bidisperse points of ``delta`` alone (at least three): the
+    monodisperse ends (zeta = 0, 1) lie 0.35 or more from any vertex the paper or the null
+    puts inside (0.5, 0.85), so they never move a verdict, and leaving them out spares the
+    claim the monodisperse runs (and their layering). The grid's own ends stand for them: a
+    lowest point there is "no minimum inside the grid"."""
+    c = select.zeta_curve(inp.rheology, delta, inp.phi, with_mono=False)
+    if c["zeta"].size < 3:
         return NOT_RUN
     best, err, dof, interval = zeta_min(c["zeta"], c["value"], c["err"], c["case"],
                                         dof=c["dof"])
@@ -288,12 +286,13 @@ def zeta_of_minimum(inp: Inputs, delta: float) -> Estimate:
 
 
 def _minimum_reduction(inp: Inputs, delta: float) -> tuple[float, float, float]:
-    c = _curve(inp, delta)
-    if c is None:
-        return math.nan, math.nan, 0.0
-    inner = np.flatnonzero((c["zeta"] > 0) & (c["zeta"] < 1))
-    i = inner[int(np.argmin(c["value"][inner]))]
+    """Reduction from mono at the lowest bidisperse point of ``delta`` (NaN without mono or
+    with fewer than two bidisperse points)."""
+    c = select.zeta_curve(inp.rheology, delta, inp.phi, with_mono=False)
     vm, em, dm = _mono(inp)
+    if c["zeta"].size < 2 or not np.isfinite(vm):
+        return math.nan, math.nan, 0.0
+    i = int(np.argmin(c["value"]))
     return reduction(c["value"][i], c["err"][i], vm, em, c["dof"][i], dm)
 
 
