@@ -47,18 +47,21 @@ campaign:
       phi: [0.45, 0.50, 0.54]
       seeds: [1]
       claims: *curve_claims
-    - name: zeta_ends_d2       # the grid's ends: the minimum lies inside (0.35, 0.85)
+    - name: zeta_ends_d2       # the grid's ends: the minimum lies inside (0.35, 0.85); six
       bidisperse: {delta: [2], zeta: [0.35, 0.85]}
-      phi: [0.60]
+      phi: [0.60]              # seeds, as with three the Student tails of their redrawn
+      seeds: [1, 2, 3, 4, 5, 6]  # values reach below the bottom in 2 % of the draws
       claims: [zeta_min_d2]
     - name: zeta_ends_d4
       bidisperse: {delta: [4], zeta: [0.35, 0.85]}
       phi: [0.60]
+      seeds: [1, 2, 3, 4, 5, 6]
       claims: [zeta_min_d4, reduction_min_d4]
-    - name: zeta_minimum_d2    # position of the minimum to the paper's 0.05: its vertex needs
+    - name: zeta_minimum_d2    # position of the minimum to the paper's 0.05: eta_r is flat
       bidisperse: {delta: [2], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
-      phi: [0.60]              # about 2 % per point (the bottom is flat within 10 %)
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
+      phi: [0.60]              # within 3 % from 0.45 to 0.70, so the vertex needs about 2 %
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
+              23, 24]          # per point: 24 runs of 10 % scatter
       claims: [zeta_min_d2]
     - name: zeta_minimum_d4    # and its depth; a run of delta 4 scatters 2-3x more than one of
       bidisperse: {delta: [4], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
