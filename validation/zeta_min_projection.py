@@ -15,7 +15,8 @@ projects the claim's interval onto more seeds:
   95.45 % of those vertices is the interval a measurement at k seeds would have, and the
   claim's criterion (:func:`polysusp.analysis.claims.delta_claims`) gives the verdict such an
   interval centred on the truth would get;
-- CPU: k x inner points x the grid's mean CPU seconds per run (run-file ``cpu_seconds``).
+- CPU: k x inner points x the grid's mean CPU seconds per run (``cpu_seconds`` of the
+  aggregated runs).
 
 An assumption, not a measurement: a truth the points scatter about by more than their
 errors (reduced chi^2 well above 1) or a different shape between the points moves the
@@ -32,11 +33,10 @@ import math
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from polysusp.analysis import claims, select
-from polysusp.stats import LEVEL
 from polysusp.analysis.aggregate import build_rheology
+from polysusp.stats import LEVEL
 
 
 def grid_files(runs: Path, delta: float, phi: float) -> list[str]:
@@ -45,15 +45,6 @@ def grid_files(runs: Path, delta: float, phi: float) -> list[str]:
     if not files:
         raise SystemExit(f"error: no run files of delta {delta:g} at phi {phi:.2f} under {runs}")
     return files
-
-
-def mean_cpu(files: list[str]) -> float:
-    """Mean CPU seconds of a run (run-file attribute ``cpu_seconds``)."""
-    cpu = []
-    for f in files:
-        with xr.open_dataset(f) as ds:
-            cpu.append(float(ds.attrs.get("cpu_seconds", math.nan)))
-    return float(np.nanmean(cpu))
 
 
 def project(z, value, err, n_seeds, inner, seeds, degree=3, draws=4000, seed=0):
@@ -95,15 +86,16 @@ def main(argv=None) -> None:
     if c["zeta"].size < a.degree + 2:
         raise SystemExit(f"error: {c['zeta'].size} grid points, too few for degree {a.degree}")
     inner = (c["zeta"] >= a.inner[0] - 1e-9) & (c["zeta"] <= a.inner[1] + 1e-9)
-    cpu = mean_cpu(files)
+    cpu = float(np.nanmean(rheo["cpu_seconds"].values))  # a run's, from its run file
     print(f"delta {a.delta:g}, phi {a.phi:.2f}: {len(files)} runs, {cpu:.0f} CPU s each on average")
     for zz, v, e, n in zip(c["zeta"], c["value"], c["err"], n_seeds):
         print(f"  zeta {zz:.2f}: eta_r {v:8.1f} +- {100 * e / v:4.1f} % ({n:.0f} seeds; "
               f"a run {100 * e / v * math.sqrt(n):4.1f} %)")
-    best, _, _, (lo, hi) = claims.zeta_min(c["zeta"], c["value"], c["err"], c["case"], dof=c["dof"])
+    best, err, dof, (lo, hi) = claims.zeta_min(c["zeta"], c["value"], c["err"], c["case"],
+                                               dof=c["dof"])
     crit = claims.delta_claims([a.delta])[0].test
     print(f"measured: vertex {best:.3f}, interval [{lo:.3f}, {hi:.3f}]: "
-          f"{crit.verdict(best, (hi - lo) / 4, math.inf, (lo, hi))}")
+          f"{crit.verdict(best, err, dof, (lo, hi))}")
     vertex, chi2, rows = project(c["zeta"], c["value"], c["err"], n_seeds, inner, a.seeds,
                                  a.degree, a.draws)
     print(f"truth: degree-{a.degree} polynomial in ln eta_r, vertex {vertex:.3f}, "
