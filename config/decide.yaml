@@ -29,9 +29,9 @@ campaign:
       n_particles: 1000
       phi: [0.60]
       seeds: [1, 2, 3, 4, 5, 6, 7]   # half layer here: seven for three disordered
-      strain: 3.0              # the scatter of the seeds is the error
+      strain: 2.0              # the scatter of the seeds is the error, 1 strain a seed
       claims: &mono_claims [reduction_min_d4, phi_m_mono,
-                            phi_m_rises, collapse, reduction_normal_a0.20,
+                            phi_m_rises, reduction_normal_a0.20,
                             reduction_lognormal_a0.30, lognormal_below_normal,
                             predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
     - name: mono_curve         # the rest of the monodisperse Maron-Pierce curve
@@ -39,7 +39,7 @@ campaign:
       n_particles: 1000
       phi: [0.58]
       seeds: [1, 2, 3, 4]
-      claims: &curve_claims [phi_m_mono, phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
+      claims: &curve_claims [phi_m_mono, phi_m_rises, predicted_phi_m_normal_a0.20,
                              predicted_phi_m_lognormal_a0.30]
     - name: mono_dilute
       mono: true
@@ -59,15 +59,13 @@ campaign:
       claims: [zeta_min_d4, reduction_min_d4]
     - name: zeta_minimum_d2    # position of the minimum to the paper's 0.05: eta_r is flat
       bidisperse: {delta: [2], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
-      phi: [0.60]              # within 3 % from 0.45 to 0.70, so the vertex needs about 2 %
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
-              23, 24]          # per point: 24 runs of 10 % scatter
+      phi: [0.60]              # within 3 % from 0.45 to 0.70, so the vertex needs about 3 %
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # per point: 12 runs of 10 % scatter
       claims: [zeta_min_d2]
     - name: zeta_minimum_d4    # and its depth; a run of delta 4 scatters 2-3x more than one of
       bidisperse: {delta: [4], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
       phi: [0.60]              # delta 2 (its box holds 6-15 large spheres at zeta >= 0.6)
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
-              23, 24]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
       claims: [zeta_min_d4, reduction_min_d4]
     - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3, 4 at zeta = 0.65
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
@@ -84,7 +82,7 @@ campaign:
       lognormal: {alpha: [0.30]}
       phi: [0.60]
       claims: [reduction_normal_a0.20, reduction_lognormal_a0.30, lognormal_below_normal,
-               predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30,
+               predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30, collapse,
                finite_size_normal_a0.20_N400, finite_size_lognormal_a0.30_N400]
     - name: finite_size        # the central cases at 2N (claims finite_size_<case>_N400)
       normal: {alpha: [0.20]}
@@ -119,15 +117,23 @@ campaign:
       target_error: 0.04
       max_strain: 12.0
       claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r]
-    - name: predicted          # the polydisperse phi_m curves the predictions are tested on,
-      normal: {alpha: [0.20]}  # and the map node at the equivalent of lognormal_a0.30's sample
+    - name: predicted          # the polydisperse phi_m curves the predictions are tested on
+      normal: {alpha: [0.20]}  # (and figure 7's collapse)
       lognormal: {alpha: [0.30]}
-      bidisperse: {delta: [1.75], zeta: [0.74]}
       phi: [0.58]
-      claims: &predicted_claims [predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
+      claims: &poly_curve_claims [predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30,
+                                  collapse]
     - name: predicted_dilute
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}
+      phi: [0.45, 0.50, 0.54]
+      seeds: [1]
+      claims: *poly_curve_claims
+    - name: predicted_node_d1.75   # map node at the equivalent of lognormal_a0.30's sample
+      bidisperse: {delta: [1.75], zeta: [0.74]}
+      phi: [0.58]
+      claims: &predicted_claims [predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
+    - name: predicted_node_d1.75_dilute
       bidisperse: {delta: [1.75], zeta: [0.74]}
       phi: [0.45, 0.50, 0.54]
       seeds: [1]

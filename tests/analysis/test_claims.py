@@ -16,6 +16,7 @@ import pandas as pd
 import pytest
 
 from polysusp.analysis import aggregate as ag
+from polysusp import stats
 from polysusp.analysis import claims, fitting, synthetic
 from polysusp.analysis.synthetic import synthetic_phi_m
 from polysusp.analysis.verdict import VERDICTS, Criterion
@@ -207,6 +208,53 @@ def test_zeta_min_error_is_calibrated():
         est.append(b), errs.append(e)
     assert np.mean(errs) == pytest.approx(np.std(est), rel=0.3)
     assert np.mean(est) == pytest.approx(0.62, abs=0.02)
+
+
+def _collapse_world(rel_err, dof, zigzag=0.1):
+    """The paper world with ln eta_r x exp(+-zigzag) over phi (a known spread about the
+    curve) and point errors rel_err with ``dof`` degrees of freedom."""
+    ds = world(paper_law, rel_err, zigzag=zigzag)
+    ds["eta_r_dof"] = (("case", "phi"), np.full(ds["eta_r"].shape, float(dof)))
+    return ds, fitting.fit_rheology(ds)
+
+
+def test_collapse_is_over_the_curves_the_paper_collapses():
+    """Figures 5b and 7: bidisperse at zeta 0.65 and the polydisperse suspensions; a
+    monodisperse curve or a bidisperse one at another zeta far off the curve moves nothing."""
+    ds, fits = _collapse_world(0.01, 10)
+    got = claims.collapse_cases(ds)
+    assert got == ["bi_d2_z0.65", "bi_d3_z0.65", "bi_d4_z0.65", "normal_a0.05", "normal_a0.10",
+                   "normal_a0.20", "lognormal_a0.05", "lognormal_a0.10", "lognormal_a0.30"]
+    base = claims.collapse_spread(claims.Inputs(ds, fits)).value
+    off = ds.copy()
+    off["eta_r"] = off["eta_r"].where(~off["case"].isin(["mono", "bi_d2_z0.35"]),
+                                      off["eta_r"] * np.exp([[0.0, 0.5, -0.5, 1.0]]))
+    assert claims.collapse_spread(claims.Inputs(off, fits)).value == pytest.approx(base)
+
+
+@pytest.mark.parametrize("dof", [math.inf, 2.0])
+def test_collapse_error_covers_the_known_spread(dof):
+    """Known truth: ln eta_r off the curve by +-0.1 alternating (an excess about 0.01 after
+    the refit), measured 150 times with 4 % errors (their own estimates, chi^2 with ``dof``,
+    as from 3 seeds): the value is unbiased and value +- t err covers the truth in about
+    95 % of the trials (the error is the noise's, not the scatter of the residuals)."""
+    ds, fits = _collapse_world(1e-6, math.inf)
+    truth = claims.collapse_spread(claims.Inputs(ds, fits), n_draws=10).value
+    assert 0.005 < truth < 0.012
+    rng = np.random.default_rng(3)
+    s = 0.04
+    values, covered = [], 0
+    for _ in range(150):
+        noisy = ds.copy()
+        noisy["eta_r"] = ds["eta_r"] * np.exp(s * rng.standard_normal(ds["eta_r"].shape))
+        chi = 1.0 if math.isinf(dof) else rng.chisquare(dof, ds["eta_r"].shape) / dof
+        noisy["eta_r_err"] = noisy["eta_r"] * s * np.sqrt(chi)
+        noisy["eta_r_dof"] = (("case", "phi"), np.full(ds["eta_r"].shape, dof))
+        est = claims.collapse_spread(claims.Inputs(noisy, fits), n_draws=200)
+        values.append(est.value)
+        covered += abs(est.value - truth) <= stats.t_factor(est.dof) * est.error
+    assert np.mean(values) == pytest.approx(truth, abs=3 * np.std(values) / math.sqrt(150))
+    assert 0.88 <= covered / 150 <= 0.99
 
 
 def test_vertex_fit_on_a_fine_grid_halves_the_scatter_with_a_bounded_bias():

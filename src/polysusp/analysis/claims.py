@@ -22,7 +22,7 @@ Quantities (all at the claims' phi, default 0.6, unless stated):
   the mean over phi of ``ln(a / b)`` (:func:`log_ratio`), null ``|ln(a / b)| >= ln 1.1``;
 - orderings: the step between neighbours with the smallest step / error, with its error;
 - the phi/phi_m collapse: excess variance of ln eta_r about (1 - phi/phi_m)^-2 beyond the
-  noise (:func:`collapse_excess`).
+  noise, over the curves the paper collapses (:func:`collapse_excess`).
 
 Columns: :data:`COLUMNS`. ``needed_error`` is the error at which the claim could be decided
 were our value the paper's (:meth:`~polysusp.analysis.verdict.Criterion.needed_error`),
@@ -361,16 +361,39 @@ def phi_m_rises(inp: Inputs, deltas, zeta: float) -> Estimate:
     return Estimate(v, e, dof=d)
 
 
-def _ln_fit(phi, y, s) -> float:
-    """phi_m minimising sum(((y - ln (1 - phi/phi_m)^-2) / s)^2), phi_m in (max phi, 1)."""
-    from scipy.optimize import minimize_scalar
+def _ln_fit(phi, y, iterations: int = 80) -> np.ndarray:
+    """phi_m minimising sum((y - ln (1 - phi/phi_m)^-2)^2) over phi_m in (max phi, 1), for
+    every row of ``y`` (shape (..., points); golden-section search, to 1e-16 of the interval
+    after 80 steps). Returns one phi_m per row."""
+    phi, y = np.asarray(phi, dtype=float), np.asarray(y, dtype=float)
 
     def cost(pm):
-        return float(np.sum(((y + 2.0 * np.log1p(-phi / pm)) / s) ** 2))
+        return np.sum((y + 2.0 * np.log1p(-phi / pm[..., None])) ** 2, axis=-1)
 
-    lo = float(phi.max()) * (1.0 + 1e-9)
-    return float(minimize_scalar(cost, bounds=(lo, 1.0), method="bounded",
-                                 options={"xatol": 1e-10}).x)
+    a = np.full(y.shape[:-1], float(phi.max()) * (1.0 + 1e-9))
+    b = np.ones(y.shape[:-1])
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = cost(c), cost(d)
+    for _ in range(iterations):
+        left = fc < fd
+        a, b = np.where(left, a, c), np.where(left, d, b)
+        c_new, d_new = b - g * (b - a), a + g * (b - a)
+        c, d = np.where(left, c_new, d), np.where(left, c, d_new)
+        fc, fd = np.where(left, cost(c), fd), np.where(left, fc, cost(d))
+    return (a + b) / 2.0
+
+
+#: the composition of the bidisperse phi_m curves the paper collapses (its figure 5)
+ZETA_PHI_M = 0.65
+
+
+def collapse_cases(rheo: xr.Dataset) -> list[str]:
+    """The curves the paper collapses on phi/phi_m: bidisperse at zeta 0.65 (figure 5b, every
+    delta) and the normal and log-normal suspensions (figure 7); base cases only. The
+    monodisperse curve and the bidisperse systems at other zeta are not among them."""
+    return [*select.cases(rheo, "bidisperse", zeta=ZETA_PHI_M), *select.cases(rheo, "normal"),
+            *select.cases(rheo, "lognormal")]
 
 
 def collapse_excess(inp: Inputs) -> Estimate:
@@ -384,45 +407,74 @@ def collapse_excess(inp: Inputs) -> Estimate:
                     dof=0.0)
 
 
-def collapse_spread(inp: Inputs, decidable_only: bool = True) -> Estimate:
-    """Spread of the phi/phi_m collapse beyond the noise: mean over the points of the fitted
-    cases (finite phi_m in the fits) of r^2 - s^2 (n - 1) / n, r = ln eta_r - ln (1 -
-    phi/phi_m)^-2 with phi_m refitted in ln eta_r for this test, s = eta_r_err / eta_r and n
-    the case's points (one fitted parameter). Clipped at 0 (a variance); standard error the
-    larger of the Gaussian-noise value and the scatter of the terms, with (points - 1) degrees
-    of freedom. Only points whose error may decide (dof >= 1) enter. 0 for a perfect collapse
-    at any noise, D^2 for a spread D about the curve. The refit in ln eta_r (weights 1/s^2)
-    keeps large errors from biasing r: the fits' phi_m, weighted in eta_r by errors that grow
-    with the measured value, are pulled towards low points."""
+def _residuals(phi, y) -> tuple[np.ndarray, np.ndarray]:
+    """Residuals r of ln eta_r ``y`` about the Maron-Pierce curve refitted to them
+    (:func:`_ln_fit`) and the leverages h of the points in that one-parameter fit."""
+    pm = _ln_fit(phi, y)[..., None]
+    r = y + 2.0 * np.log1p(-phi / pm)
+    g2 = (phi / (pm * (pm - phi))) ** 2  # (d ln MP / d phi_m)^2, up to a constant
+    return r, g2 / np.sum(g2, axis=-1, keepdims=True)
+
+
+def _excess(phis, ys, ss) -> np.ndarray:
+    """Mean over the points of r^2 - c, r from :func:`_residuals` per case and c = s^2 (1 -
+    2 h) + h sum_j h_j s_j^2 the noise's share of E[r^2] in that fit (exact for a linear
+    one); ``ys``, ``ss``: per case arrays of shape (..., points of the case)."""
+    terms = []
+    for phi, y, s in zip(phis, ys, ss):
+        r, h = _residuals(phi, y)
+        c = s**2 * (1.0 - 2.0 * h) + h * np.sum(h * s**2, axis=-1, keepdims=True)
+        terms.append(r**2 - c)
+    return np.mean(np.concatenate(terms, axis=-1), axis=-1)
+
+
+def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 2000,
+                    seed: int = 0) -> Estimate:
+    """Spread of the phi/phi_m collapse beyond the noise, over the curves of
+    :func:`collapse_cases` with a fitted phi_m: :func:`_excess` of ln eta_r with s = eta_r_err
+    / eta_r, phi_m refitted to ln eta_r with equal weights (weights from the points' own
+    error estimates would bias the excess: a point whose error came out small pulls the
+    curve to itself). 0 for a perfect collapse at any noise, D^2 for a spread D about the
+    curve; clipped at 0 (a variance). Its standard error is that of the noise alone (the
+    spread of these points about the curve is what is measured, not a sample of it): the
+    standard deviation of the excess over ``n_draws`` redraws of every point (ln eta_r
+    normal with standard deviation s, s^2 from s^2 chi^2_k / k with the point's degrees of
+    freedom k), with the Welch-Satterthwaite degrees of freedom of the points' terms (var
+    2 s^4 + 4 r^2 s^2 each) for the interval's Student t. Only points whose error may
+    decide (dof >= 1) enter."""
     rheo = inp.rheology
-    fitted = inp.fits["phi_m"].reindex(case=rheo["case"].values).values
+    fitted = inp.fits["phi_m"].reindex(case=rheo["case"].values)
     phis = np.asarray(rheo["phi"].values, dtype=float)
-    xs, ss, rs = [], [], []
-    for i, case in enumerate(rheo["case"].values):
-        if not np.isfinite(fitted[i]):
+    curves, ys, ss, dofs = [], [], [], []
+    for case in collapse_cases(rheo):
+        if not np.isfinite(float(fitted.sel(case=case))):
             continue
-        v, e = select.values(rheo, str(case), "eta_r")
-        dof = np.array([select.point_dof(rheo, str(case), p) for p in phis])
+        v, e = select.values(rheo, case, "eta_r")
+        dof = np.array([select.point_dof(rheo, case, p) for p in phis])
         ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0)
         if decidable_only:
             ok &= dof >= 1
         if ok.sum() < 2:
             continue
-        y, sd = np.log(v[ok]), e[ok] / v[ok]
-        pm = _ln_fit(phis[ok], y, sd)
-        r = y + 2.0 * np.log1p(-phis[ok] / pm)
-        n = int(ok.sum())
-        xs.append(r**2 - sd**2 * (n - 1) / n), ss.append(sd), rs.append(r)
-    if not xs:
+        curves.append(phis[ok]), ys.append(np.log(v[ok])), ss.append(e[ok] / v[ok])
+        dofs.append(dof[ok])
+    if not curves:
         return NOT_RUN
-    x, sd, r = np.concatenate(xs), np.concatenate(ss), np.concatenate(rs)
-    mean = float(np.mean(x))
-    # Gaussian noise: var(r^2 - s^2) = 2 s^4 + 4 d^2 s^2 for a residual d; or the scatter seen
-    model = math.sqrt(np.sum(2 * sd**4 + 4 * max(mean, 0.0) * sd**2)) / x.size
-    seen = float(np.std(x, ddof=1) / math.sqrt(x.size)) if x.size > 1 else math.nan
-    err = max(model, seen) if x.size > 1 else math.nan
-    return Estimate(max(mean, 0.0), err, dof=float(x.size - 1),
-                    note=f"; {x.size} points, RMS residual {math.sqrt(np.mean(r**2)):.3g}")
+    mean = float(_excess(curves, ys, ss))
+    rng = np.random.default_rng(seed)
+    y_draws, s_draws = [], []
+    for y, s, dof in zip(ys, ss, dofs):
+        k = np.where(np.isfinite(dof), dof, 1.0)
+        chi = np.where(np.isfinite(dof), rng.chisquare(k, (n_draws, y.size)) / k, 1.0)
+        y_draws.append(y + s * rng.standard_normal((n_draws, y.size)))
+        s_draws.append(s * np.sqrt(chi))
+    err = float(np.std(_excess(curves, y_draws, s_draws), ddof=1))
+    r = np.concatenate([_residuals(phi, y)[0] for phi, y in zip(curves, ys)])
+    sd = np.concatenate(ss)
+    dof = welch_dof(np.sqrt(2 * sd**4 + 4 * r**2 * sd**2), np.concatenate(dofs))
+    return Estimate(max(mean, 0.0), err, dof=dof,
+                    note=f"; {r.size} points of {len(curves)} curves, RMS residual "
+                         f"{math.sqrt(np.mean(r**2)):.3g}")
 
 
 # -- the claims: one entry each ----------------------------------------------------------
@@ -470,7 +522,7 @@ PAPER_CLAIMS = (
 )
 
 
-def delta_claims(deltas, zeta_phi_m: float = 0.65) -> list[Claim]:
+def delta_claims(deltas, zeta_phi_m: float = ZETA_PHI_M) -> list[Claim]:
     """Statements over the size ratios ``deltas`` of the tier (paper 2, 3, 4)."""
     ds = ", ".join(f"{d:g}" for d in deltas)
     zmin = Criterion((0.65, 0.70), ((-INF, 0.5), (1.0, INF)), tol=0.05)
@@ -521,7 +573,8 @@ def collapse_claim(tolerance: float = 0.15) -> Claim:
                  "(1 - phi/phi_m)^-2", "largely collapsing",
                  f"no collapse (spread beyond noise > {tolerance:g} in ln eta_r)",
                  Criterion((-INF, tolerance**2), ((tolerance**2, INF),)), collapse_excess,
-                 "mean of residual^2 - error^2 over the fitted points; " + _OURS, key="collapse")
+                 "mean of residual^2 less the noise's share, over the curves of figures 5b and 7 "
+                 "(bidisperse at zeta 0.65, normal, log-normal); " + _OURS, key="collapse")
 
 
 def definitions(rheology: xr.Dataset, deltas=(2, 3, 4), collapse_tolerance: float = 0.15
