@@ -72,10 +72,10 @@ campaign:
       phi: [0.58, 0.60]
       claims: &phi_m_claims [phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
                              predicted_phi_m_lognormal_a0.30, finite_size_bi_d2_z0.65_N400]
-    - name: phi_m_dilute
-      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+    - name: phi_m_dilute       # ten seeds: with one (5-12 % each) these points made 80 % of
+      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}  # the collapse's error
       phi: [0.45, 0.50, 0.54]
-      seeds: [1]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
       claims: *phi_m_claims
     - name: reductions         # the polydisperse reductions from mono at phi = 0.6
       normal: {alpha: [0.20]}
@@ -127,7 +127,7 @@ campaign:
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}
       phi: [0.45, 0.50, 0.54]
-      seeds: [1]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
       claims: *poly_curve_claims
     - name: predicted_node_d1.75   # map node at the equivalent of lognormal_a0.30's sample
       bidisperse: {delta: [1.75], zeta: [0.74]}
