@@ -232,6 +232,15 @@ def test_collapse_is_over_the_curves_the_paper_collapses():
     assert claims.collapse_spread(claims.Inputs(off, fits)).value == pytest.approx(base)
 
 
+def test_collapse_of_undecidable_points_has_a_value_but_no_verdict():
+    """Points with 0 degrees of freedom (too few independent samples): the excess is still
+    computed, over all of them, with 0 degrees of freedom, so it decides nothing."""
+    ds, fits = _collapse_world(0.04, 0.0)
+    est = claims.collapse_excess(claims.Inputs(ds, fits))
+    assert math.isfinite(est.value) and math.isfinite(est.error) and est.dof == 0.0
+    assert claims.collapse_claim().row(claims.Inputs(ds, fits))["verdict"] == "inconclusive"
+
+
 @pytest.mark.parametrize("dof", [math.inf, 2.0])
 def test_collapse_error_covers_the_known_spread(dof):
     """Known truth: ln eta_r off the curve by +-0.1 alternating (an excess about 0.01 after

@@ -464,8 +464,9 @@ def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 200
     rng = np.random.default_rng(seed)
     y_draws, s_draws = [], []
     for y, s, dof in zip(ys, ss, dofs):
-        k = np.where(np.isfinite(dof), dof, 1.0)
-        chi = np.where(np.isfinite(dof), rng.chisquare(k, (n_draws, y.size)) / k, 1.0)
+        known = np.isfinite(dof) & (dof >= 1)  # else s is taken as exact
+        k = np.where(known, dof, 1.0)
+        chi = np.where(known, rng.chisquare(k, (n_draws, y.size)) / k, 1.0)
         y_draws.append(y + s * rng.standard_normal((n_draws, y.size)))
         s_draws.append(s * np.sqrt(chi))
     err = float(np.std(_excess(curves, y_draws, s_draws), ddof=1))
