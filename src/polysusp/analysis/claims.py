@@ -416,25 +416,25 @@ def _residuals(phi, y) -> tuple[np.ndarray, np.ndarray]:
     return r, g2 / np.sum(g2, axis=-1, keepdims=True)
 
 
-def _excess(phis, ys, ss) -> np.ndarray:
-    """Mean over the points of r^2 - c, r from :func:`_residuals` per case and c = s^2 (1 -
-    2 h) + h sum_j h_j s_j^2 the noise's share of E[r^2] in that fit (exact for a linear
-    one); ``ys``, ``ss``: per case arrays of shape (..., points of the case)."""
-    terms = []
+def _excess_terms(phis, ys, ss) -> tuple[np.ndarray, np.ndarray]:
+    """Per point r^2 - c and r, r from :func:`_residuals` per case and c = s^2 (1 - 2 h) + h
+    sum_j h_j s_j^2 the noise's share of E[r^2] in that fit (exact for a linear one); ``ys``,
+    ``ss``: per case arrays of shape (..., points of the case); points concatenated last."""
+    terms, rs = [], []
     for phi, y, s in zip(phis, ys, ss):
         r, h = _residuals(phi, y)
-        c = s**2 * (1.0 - 2.0 * h) + h * np.sum(h * s**2, axis=-1, keepdims=True)
-        terms.append(r**2 - c)
-    return np.mean(np.concatenate(terms, axis=-1), axis=-1)
+        terms.append(r**2 - s**2 * (1.0 - 2.0 * h) - h * np.sum(h * s**2, axis=-1, keepdims=True))
+        rs.append(r)
+    return np.concatenate(terms, axis=-1), np.concatenate(rs, axis=-1)
 
 
 def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 2000,
                     seed: int = 0) -> Estimate:
     """Spread of the phi/phi_m collapse beyond the noise, over the curves of
-    :func:`collapse_cases` with a fitted phi_m: :func:`_excess` of ln eta_r with s = eta_r_err
-    / eta_r, phi_m refitted to ln eta_r with equal weights (weights from the points' own
-    error estimates would bias the excess: a point whose error came out small pulls the
-    curve to itself). 0 for a perfect collapse at any noise, D^2 for a spread D about the
+    :func:`collapse_cases` with a fitted phi_m: the mean of :func:`_excess_terms` of ln
+    eta_r with s = eta_r_err / eta_r, phi_m refitted to ln eta_r with equal weights
+    (weights from the points' own error estimates would bias the excess: a point whose
+    error came out small pulls the curve to itself). 0 for a perfect collapse at any noise, D^2 for a spread D about the
     curve; clipped at 0 (a variance). Its standard error is that of the noise alone (the
     spread of these points about the curve is what is measured, not a sample of it): the
     standard deviation of the excess over ``n_draws`` redraws of every point (ln eta_r
@@ -460,7 +460,8 @@ def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 200
         dofs.append(dof[ok])
     if not curves:
         return NOT_RUN
-    mean = float(_excess(curves, ys, ss))
+    terms, r = _excess_terms(curves, ys, ss)
+    mean = float(np.mean(terms))
     rng = np.random.default_rng(seed)
     y_draws, s_draws = [], []
     for y, s, dof in zip(ys, ss, dofs):
@@ -469,8 +470,7 @@ def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 200
         chi = np.where(known, rng.chisquare(k, (n_draws, y.size)) / k, 1.0)
         y_draws.append(y + s * rng.standard_normal((n_draws, y.size)))
         s_draws.append(s * np.sqrt(chi))
-    err = float(np.std(_excess(curves, y_draws, s_draws), ddof=1))
-    r = np.concatenate([_residuals(phi, y)[0] for phi, y in zip(curves, ys)])
+    err = float(np.std(np.mean(_excess_terms(curves, y_draws, s_draws)[0], axis=-1), ddof=1))
     sd = np.concatenate(ss)
     dof = welch_dof(np.sqrt(2 * sd**4 + 4 * r**2 * sd**2), np.concatenate(dofs))
     return Estimate(max(mean, 0.0), err, dof=dof,

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from ..analysis.claims import ZETA_PHI_M
 from . import select, style
 
 
@@ -48,7 +49,7 @@ def _bidisperse_cases(rheology, deltas, zeta, tol=0.011):
     return found, lost
 
 
-def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: float = 0.65,
+def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: float = ZETA_PHI_M,
             with_mono: bool = True) -> dict:
     """``series``: list of dicts (see :func:`series`) with a ``label``; ``notes`` (including
     the layered points drawn)."""
@@ -65,7 +66,7 @@ def add_layered_note(rheology: xr.Dataset, prepared: dict) -> None:
 
 
 def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
-                      zeta: float = 0.65, with_mono: bool = True) -> dict:
+                      zeta: float = ZETA_PHI_M, with_mono: bool = True) -> dict:
     """Series and notes of :func:`prepare` before the layered note (figure 7 adds series)."""
     select.require(rheology, ("eta_r", "eta_r_err", "mask"), "rheology dataset")
     select.require(fits, ("phi_m",), "Maron-Pierce fit dataset")

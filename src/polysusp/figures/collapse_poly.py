@@ -11,12 +11,13 @@ from __future__ import annotations
 import matplotlib as mpl
 import xarray as xr
 
+from ..analysis.claims import ZETA_PHI_M
 from . import collapse, select, style
 
 FAMILY_MARKERS = {"normal": "o", "lognormal": "s"}
 
 
-def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: float = 0.65,
+def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: float = ZETA_PHI_M,
             families=("normal", "lognormal")) -> dict:
     """``series`` of figure 5 (``group`` "bidisperse") followed by one series per
     polydisperse case (``group`` = family, with ``alpha``), sorted by family then alpha."""
