@@ -66,17 +66,28 @@ campaign:
       bidisperse: {delta: [4], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
       phi: [0.60]              # delta 2 (its box holds 6-15 large spheres at zeta >= 0.6)
       seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-      claims: [zeta_min_d4, reduction_min_d4]
-    - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3, 4 at zeta = 0.65
-      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
+      claims: [zeta_min_d4, reduction_min_d4, finite_size_bi_d4_z0.65_N1000]
+    - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3 at zeta = 0.65
+      bidisperse: {delta: [2, 3], zeta: [0.65]}
       phi: [0.58, 0.60]
       claims: &phi_m_claims [phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
                              predicted_phi_m_lognormal_a0.30, finite_size_bi_d2_z0.65_N400]
-    - name: phi_m_dilute       # ten seeds: with one (5-12 % each) these points made 80 % of
-      bidisperse: {delta: [2, 3, 4], zeta: [0.65]}  # the collapse's error
-      phi: [0.45, 0.50, 0.54]
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    - name: phi_m_dilute_d2    # delta 2 lies on its curve (residuals below 0.07, 2-3 % a
+      bidisperse: {delta: [2], zeta: [0.65]}  # point); with fewer than 3 seeds its points
+      phi: [0.45, 0.50, 0.54]  # have too few independent samples to enter the collapse
       claims: *phi_m_claims
+    - name: phi_m_dilute_d3    # delta 3 bends off its curve (+0.26 at phi 0.45) and its seeds
+      bidisperse: {delta: [3], zeta: [0.65]}  # scatter by 15-20 %: with delta 4's curve
+      phi: [0.45, 0.50, 0.54]  # these points carry most of the collapse's error
+      seeds: [1, 2, 3, 4, 5]
+      claims: *phi_m_claims
+    - name: phi_m_d4           # delta 4's whole curve at N = 1000 (the curve of the system,
+      bidisperse: {delta: [4], zeta: [0.65]}  # polysusp.analysis.select.curve_of): a box of
+      n_particles: 1000        # 230 holds 7 large spheres and its runs scatter by 25-30 %, 2-8 %
+      phi: [0.45, 0.50, 0.54, 0.58, 0.60]  # at N = 1000 for 5x the CPU, the same means
+      seeds: [1, 2, 3]
+      claims: [phi_m_rises, collapse, predicted_phi_m_normal_a0.20,
+               predicted_phi_m_lognormal_a0.30, finite_size_bi_d4_z0.65_N1000]
     - name: reductions         # the polydisperse reductions from mono at phi = 0.6
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.30]}
@@ -123,11 +134,10 @@ campaign:
       phi: [0.58]
       claims: &poly_curve_claims [predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30,
                                   collapse]
-    - name: predicted_dilute
-      normal: {alpha: [0.20]}
-      lognormal: {alpha: [0.30]}
+    - name: predicted_dilute   # three seeds: their fitted phi_m moves by 0.0006 and 0.0002
+      normal: {alpha: [0.20]}  # from 3 to 10 (errors 0.0006 and 0.0003, set by the dense
+      lognormal: {alpha: [0.30]}  # points); with one seed the normal one moved by 0.0015
       phi: [0.45, 0.50, 0.54]
-      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
       claims: *poly_curve_claims
     - name: predicted_node_d1.75   # map node at the equivalent of lognormal_a0.30's sample
       bidisperse: {delta: [1.75], zeta: [0.74]}

@@ -222,9 +222,9 @@ def test_collapse_is_over_the_curves_the_paper_collapses():
     """Figures 5b and 7: bidisperse at zeta 0.65 and the polydisperse suspensions; a
     monodisperse curve or a bidisperse one at another zeta far off the curve moves nothing."""
     ds, fits = _collapse_world(0.01, 10)
-    got = claims.collapse_cases(ds)
+    got = claims.collapse_cases(fits)  # a repeat with a whole curve stands for its system
     assert got == ["bi_d2_z0.65", "bi_d3_z0.65", "bi_d4_z0.65", "normal_a0.05", "normal_a0.10",
-                   "normal_a0.20", "lognormal_a0.05", "lognormal_a0.10", "lognormal_a0.30"]
+                   "normal_a0.20_N2000", "lognormal_a0.05", "lognormal_a0.10", "lognormal_a0.30"]
     base = claims.collapse_spread(claims.Inputs(ds, fits)).value
     off = ds.copy()
     off["eta_r"] = off["eta_r"].where(~off["case"].isin(["mono", "bi_d2_z0.35"]),

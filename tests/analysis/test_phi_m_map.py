@@ -124,7 +124,8 @@ def test_build_map_dataset_and_amplitudes():
 
 def test_nodes_found_by_coordinates_when_a_tier_runs_mono_at_another_n():
     """A tier that runs mono and delta = 1.5 at N = 400 only (cases mono_N400, ..._N400):
-    with case coordinates they are the base cases and become nodes; a repeat does not."""
+    with case coordinates they are the base cases and become nodes; a system with a repeat of
+    its own fitted curve is one node, that of the larger box (select.curve_of)."""
     from polysusp.analysis import fitting, select, synthetic
 
     names = ["mono_N400", "bi_d1.5_z0.65_N400", "bi_d2_z0.65", "bi_d2_z0.65_N2000"]
@@ -132,6 +133,6 @@ def test_nodes_found_by_coordinates_when_a_tier_runs_mono_at_another_n():
     fit = fitting.fit_rheology(rheo)
     assert select.mono_case(fit) == "mono_N400" and select.mono_case(rheo) == "mono_N400"
     n = map_nodes(fit)
-    assert set(n["case"]) == {"mono", "bi_d1.5_z0.65_N400", "bi_d2_z0.65"}
+    assert set(n["case"]) == {"mono", "bi_d1.5_z0.65_N400", "bi_d2_z0.65_N2000"}
     i = list(fit["case"].values).index("mono_N400")
     assert np.all(n["phi_m"][n["case"] == "mono"] == fit["phi_m"].values[i])

@@ -54,6 +54,25 @@ def test_repeats_are_found_by_n_particles(rheo):
     assert select.one_case(ds, "mono") == "mono"
 
 
+def test_a_system_s_curve_is_its_fitted_case_with_the_most_particles(rheo):
+    """A repeat with a fitted phi_m stands for its system (the larger box); one without (a
+    single phi) does not; a system with no fitted case has no curve."""
+    ds = with_repeat(rheo, "bi_d4_z0.65", "bi_d4_z0.65_N4000", 4000.0, 1.0)
+    ds = with_repeat(ds, "bi_d2_z0.65", "bi_d2_z0.65_N4000", 4000.0, 1.0)
+    pm = np.full(ds["case"].size, np.nan)
+    cases = list(ds["case"].values)
+    for c in ("bi_d4_z0.65", "bi_d4_z0.65_N4000", "bi_d2_z0.65"):
+        pm[cases.index(c)] = 0.65
+    fits = xr.Dataset({"phi_m": ("case", pm)}, coords={k: ds[k] for k in ds["case"].coords})
+    assert select.curve_of(fits, "bi_d4_z0.65") == "bi_d4_z0.65_N4000"
+    assert select.curve_of(fits, "bi_d4_z0.65_N4000") == "bi_d4_z0.65_N4000"
+    assert select.curve_of(fits, "bi_d2_z0.65") == "bi_d2_z0.65"  # its repeat has no fit
+    assert select.fitted_curves(fits, "bidisperse", zeta=0.65) == ["bi_d2_z0.65",
+                                                                  "bi_d4_z0.65_N4000"]
+    assert select.fitted_curves(fits, "normal") == []
+    assert select.curve_of(fits.drop_vars("family"), "bi_d4_z0.65") == "bi_d4_z0.65"
+
+
 def test_point(rheo):
     v, e = select.point(rheo, "mono", 0.6)
     assert v == pytest.approx(float(rheo["eta_r"].sel(case="mono", phi=0.6)))

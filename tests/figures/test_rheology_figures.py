@@ -67,11 +67,17 @@ def test_collapse_notes_missing_fit(rheology, fits):
     assert any("bi_d2_z0.65: no Maron-Pierce fit" in n for n in p["notes"])
 
 
-def test_collapse_poly_adds_polydisperse_cases_without_n2000(rheology, fits):
+def test_collapse_poly_adds_one_curve_per_polydisperse_system(rheology, fits):
+    """normal_a0.20's N2000 repeat has a whole fitted curve: it stands for its system
+    (select.curve_of), drawn once; a repeat without a fit is not drawn."""
     p = collapse_poly.prepare(rheology, fits)
     cases = [s["case"] for s in p["series"]]
-    assert "normal_a0.20" in cases and "lognormal_a0.30" in cases
-    assert "normal_a0.20_N2000" not in cases
+    assert "normal_a0.20_N2000" in cases and "lognormal_a0.30" in cases
+    assert "normal_a0.20" not in cases
+    unfitted = fits.copy()
+    unfitted["phi_m"] = unfitted["phi_m"].where(unfitted["case"] != "normal_a0.20_N2000")
+    cases = [s["case"] for s in collapse_poly.prepare(rheology, unfitted)["series"]]
+    assert "normal_a0.20" in cases and "normal_a0.20_N2000" not in cases
     assert not any(c.startswith("eqbi") for c in cases)
     s = p["series"][cases.index("lognormal_a0.10")]
     assert s["alpha"] == 0.1
@@ -150,3 +156,19 @@ def test_layered_points_are_noted_on_every_figure_that_draws_them(rheology, fits
     # a layered point at a phi the figure does not draw is not mentioned
     other = eta_zeta.prepare(_with_layering(rheology, phi=0.55))
     assert not any(n.startswith("layered") for n in other["notes"])
+
+
+def test_collapse_draws_the_larger_box_of_a_system_with_its_n(rheology):
+    """A fitted repeat of bi_d4_z0.65 with more particles is delta 4's curve, labelled with
+    its N; the base case is not drawn beside it."""
+    import xarray as xr
+
+    from polysusp.analysis import synthetic
+
+    extra = rheology.sel(case=["bi_d4_z0.65"]).assign_coords(case=["bi_d4_z0.65_N4000"])
+    extra = extra.assign_coords(n_particles=("case", [4000.0]))
+    ds = xr.concat([rheology, extra], dim="case")
+    p = collapse.prepare(ds, synthetic.maron_pierce(ds))
+    labels = {s["case"]: s["label"] for s in p["series"]}
+    assert labels["bi_d4_z0.65_N4000"] == r"$\delta = 4$, $N = 4000$"
+    assert "bi_d4_z0.65" not in labels and labels["bi_d2_z0.65"] == r"$\delta = 2$"

@@ -354,8 +354,8 @@ def phi_m_of(inp: Inputs, family: str, **coords) -> Estimate:
 
 
 def phi_m_rises(inp: Inputs, deltas, zeta: float) -> Estimate:
-    fits = [_fit(inp, select.one_case(inp.rheology, "bidisperse", delta=d, zeta=zeta))
-            for d in deltas]
+    curves = [select.fitted_curves(inp.fits, "bidisperse", delta=d, zeta=zeta) for d in deltas]
+    fits = [_fit(inp, c[0] if c else None) for c in curves]
     fits = [f for f in fits if np.isfinite(f[0])]
     v, e, d = weakest_step(*zip(*fits)) if fits else (math.nan, math.nan, 0.0)
     return Estimate(v, e, dof=d)
@@ -388,12 +388,13 @@ def _ln_fit(phi, y, iterations: int = 80) -> np.ndarray:
 ZETA_PHI_M = 0.65
 
 
-def collapse_cases(rheo: xr.Dataset) -> list[str]:
+def collapse_cases(fits: xr.Dataset) -> list[str]:
     """The curves the paper collapses on phi/phi_m: bidisperse at zeta 0.65 (figure 5b, every
-    delta) and the normal and log-normal suspensions (figure 7); base cases only. The
-    monodisperse curve and the bidisperse systems at other zeta are not among them."""
-    return [*select.cases(rheo, "bidisperse", zeta=ZETA_PHI_M), *select.cases(rheo, "normal"),
-            *select.cases(rheo, "lognormal")]
+    delta) and the normal and log-normal suspensions (figure 7), one fitted curve each
+    (:func:`select.fitted_curves`). The monodisperse curve and the bidisperse systems at
+    other zeta are not among them."""
+    return [*select.fitted_curves(fits, "bidisperse", zeta=ZETA_PHI_M),
+            *select.fitted_curves(fits, "normal"), *select.fitted_curves(fits, "lognormal")]
 
 
 def collapse_excess(inp: Inputs) -> Estimate:
@@ -443,12 +444,9 @@ def collapse_spread(inp: Inputs, decidable_only: bool = True, n_draws: int = 200
     2 s^4 + 4 r^2 s^2 each) for the interval's Student t. Only points whose error may
     decide (dof >= 1) enter."""
     rheo = inp.rheology
-    fitted = inp.fits["phi_m"].reindex(case=rheo["case"].values)
     phis = np.asarray(rheo["phi"].values, dtype=float)
     curves, ys, ss, dofs = [], [], [], []
-    for case in collapse_cases(rheo):
-        if not np.isfinite(float(fitted.sel(case=case))):
-            continue
+    for case in collapse_cases(inp.fits):
         v, e = select.values(rheo, case, "eta_r")
         dof = np.array([select.point_dof(rheo, case, p) for p in phis])
         ok = np.isfinite(v) & np.isfinite(e) & (e > 0) & (v > 0)

@@ -58,8 +58,8 @@ def map_nodes(fits: xr.Dataset) -> dict:
                         "(mono at 3 or more phi); run the campaign's mono group")
     i0 = cases.index(mono)
     bi = []
-    by_coords = "family" in fits.variables  # base cases by their coordinates (select)
-    base_bi = set(select.cases(fits, "bidisperse")) if by_coords else set()
+    by_coords = "family" in fits.variables  # one curve per system by its coordinates (select)
+    base_bi = set(select.fitted_curves(fits, "bidisperse")) if by_coords else set()
     for i, c in enumerate(cases):
         if by_coords:
             if not ok[i] or c not in base_bi:

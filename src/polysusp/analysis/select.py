@@ -6,7 +6,8 @@ Cases are found through these coordinates, never by reading their names. A case 
 identified by its family and its nominal coordinates: (delta, zeta) for ``bidisperse``,
 alpha for ``normal``, ``lognormal`` and their ``eqbi_*`` equivalents, nothing for ``mono``.
 Cases sharing an identity but not ``n_particles`` are finite-size repeats: the one with the
-fewest particles is the base (the tier's default N), the others are repeats.
+fewest particles is the base (the tier's default N), the others are repeats. A suspension's
+Maron-Pierce curve is that of its fitted case with the most particles (:func:`curve_of`).
 Used by :mod:`polysusp.analysis.claims` and the figures (:mod:`polysusp.figures.select`).
 """
 
@@ -158,6 +159,29 @@ def repeats(ds: xr.Dataset) -> list[tuple[str, str]]:
         if b != c:
             out.append((str(c), b))
     return out
+
+
+def curve_of(fits: xr.Dataset, case: str) -> str:
+    """The case whose Maron-Pierce curve stands for ``case``'s identity: among it and its
+    finite-size repeats with a fitted ``phi_m``, the one with the most particles (the box
+    nearest the paper's; a tier may run a wide mixture's whole curve at a larger N beside a
+    point of the same system at its default N); ``case`` itself if none is fitted.
+    ``fits``: ``phi_m`` by case with the case coordinates (``maron_pierce.nc``; without
+    them, or without ``case``, ``case``)."""
+    if "family" not in fits.variables or case not in fits["case"].values:
+        return case
+    group = [c for c in _same_identity(fits, case)
+             if np.isfinite(float(fits["phi_m"].sel(case=c).values))]
+    if not group:
+        return case
+    return max(group, key=lambda c: (_coord(fits, c, "n_particles"), -group.index(c)))
+
+
+def fitted_curves(fits: xr.Dataset, family: str, **coords) -> list[str]:
+    """:func:`curve_of` of every base case of ``family`` with ``coords`` whose identity has
+    a fitted ``phi_m``, in dataset order: one curve per suspension."""
+    out = [curve_of(fits, c) for c in cases(fits, family, **coords)]
+    return [c for c in out if np.isfinite(float(fits["phi_m"].sel(case=c).values))]
 
 
 def zeta_curve(ds: xr.Dataset, delta: float, phi: float, quantity: str = "eta_r",

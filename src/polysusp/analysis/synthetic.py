@@ -355,7 +355,9 @@ def maron_pierce(rheo: xr.Dataset) -> xr.Dataset:
             "chi2_red": ("case", np.ones(len(cases)), {"units": "1", "long_name": "reduced chi2"}),
             "n_points": ("case", n, {"units": "1", "long_name": "number of phi fitted"}),
         },
-        coords={"case": cases},
+        coords={"case": cases, **{k: rheo[k] for k in ("family", "delta", "zeta", "alpha",
+                                                         "skewness", "n_particles")
+                                  if k in rheo.coords}},
     )
     ds.attrs = {"provenance": "synthetic"}
     return ds

@@ -81,7 +81,8 @@ def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
         found = [(1.0, mono)] + found
     elif with_mono:
         notes.append("no monodisperse runs")
-    for d, case in found:
+    for d, found_case in found:
+        case = select.curve_of(fits, found_case)
         s = series(rheology, fits, case)
         if s["phi"].size == 0:
             notes.append(f"{case}: no simulated phi")
@@ -89,6 +90,8 @@ def bidisperse_series(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4),
         if s["x"] is None:
             notes.append(f"{case}: no Maron-Pierce fit")
         s["label"] = "monodisperse" if case == mono else rf"$\delta = {d:g}$"
+        if case != found_case:  # a larger box stands for the system (select.curve_of)
+            s["label"] += f", $N = {float(rheology['n_particles'].sel(case=case)):.0f}$"
         out.append(s)
     return {"zeta": float(zeta), "series": out, "notes": notes}
 

@@ -33,7 +33,7 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
         idx.sort(key=lambda i: t["alpha"][i])
         unfitted = []
         for i in idx:
-            s = collapse.series(rheology, fits, str(t["case"][i]))
+            s = collapse.series(rheology, fits, select.curve_of(fits, str(t["case"][i])))
             if s["phi"].size == 0:
                 continue
             if s["x"] is None:

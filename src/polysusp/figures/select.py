@@ -21,6 +21,7 @@ from ..errors import UserError
 values = _analysis_select.values
 simulated = _analysis_select.simulated
 mono_case = _analysis_select.mono_case
+curve_of = _analysis_select.curve_of
 
 #: the four rheological quantities, in the order of the paper's panels
 QUANTITIES = ("eta_r", "N1", "N2", "Pi")
