@@ -348,14 +348,19 @@ def _fit(inp: Inputs, case: str | None, name: str = "phi_m") -> tuple[float, flo
     return float(f[name]), err, dof
 
 
+def _curve_fit(inp: Inputs, family: str, **coords) -> tuple[float, float, float]:
+    """:func:`_fit` of the system's curve (:func:`select.fitted_curves`)."""
+    curves = select.fitted_curves(inp.fits, family, **coords)
+    return _fit(inp, curves[0] if curves else None)
+
+
 def phi_m_of(inp: Inputs, family: str, **coords) -> Estimate:
-    v, e, d = _fit(inp, select.one_case(inp.rheology, family, **coords))
+    v, e, d = _curve_fit(inp, family, **coords)
     return Estimate(v, e, dof=d)
 
 
 def phi_m_rises(inp: Inputs, deltas, zeta: float) -> Estimate:
-    curves = [select.fitted_curves(inp.fits, "bidisperse", delta=d, zeta=zeta) for d in deltas]
-    fits = [_fit(inp, c[0] if c else None) for c in curves]
+    fits = [_curve_fit(inp, "bidisperse", delta=d, zeta=zeta) for d in deltas]
     fits = [f for f in fits if np.isfinite(f[0])]
     v, e, d = weakest_step(*zip(*fits)) if fits else (math.nan, math.nan, 0.0)
     return Estimate(v, e, dof=d)
