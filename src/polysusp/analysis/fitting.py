@@ -34,6 +34,7 @@ from scipy.optimize import OptimizeWarning, curve_fit
 
 from ..errors import UserError
 from ..stats import welch_dof
+from . import select
 
 #: observables fitted with a free amplitude (sign folded away: N2 < 0, Pi > 0)
 AMPLITUDE_FITS = ("N2", "Pi")
@@ -217,9 +218,7 @@ def fit_rheology(rheo: xr.Dataset, min_points: int = 3, source: str = "rheology 
         units = "eta0 gammadot" if k.startswith("amp_") else "1"
         arr = v.astype(int) if k == "n_points" else v
         data[k] = xr.Variable(("case",), arr, {"units": units, "long_name": long[k]})
-    coords = {k: rheo[k] for k in ("family", "delta", "zeta", "alpha", "skewness", "n_particles")
-              if k in rheo.coords}
-    ds = xr.Dataset(data, coords={"case": cases, **coords})
+    ds = xr.Dataset(data, coords={"case": cases, **select.case_coordinates(rheo)})
     res = collapse_residuals(rheo, ds["phi_m"])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)

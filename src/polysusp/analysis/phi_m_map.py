@@ -59,10 +59,10 @@ def map_nodes(fits: xr.Dataset) -> dict:
     i0 = cases.index(mono)
     bi = []
     by_coords = "family" in fits.variables  # one curve per system by its coordinates (select)
-    base_bi = set(select.fitted_curves(fits, "bidisperse")) if by_coords else set()
+    curves = set(select.fitted_curves(fits, "bidisperse")) if by_coords else set()
     for i, c in enumerate(cases):
         if by_coords:
-            if not ok[i] or c not in base_bi:
+            if not ok[i] or c not in curves:
                 continue
             bi.append((float(fits["delta"].sel(case=c)), float(fits["zeta"].sel(case=c)),
                        pm[i], pe[i], c))

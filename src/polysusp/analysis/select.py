@@ -20,9 +20,17 @@ import xarray as xr
 
 from ..errors import UserError
 
+#: the case coordinates every dataset by case carries (rheology.nc, maron_pierce.nc)
+CASE_COORDS = ("family", "delta", "zeta", "alpha", "skewness", "n_particles")
+
 #: coordinates that identify a case within its family (finite-size repeats share them)
 IDENTITY = {"mono": (), "bidisperse": ("delta", "zeta")}
 _ATOL = 1e-6
+
+
+def case_coordinates(ds: xr.Dataset) -> dict:
+    """The :data:`CASE_COORDS` that ``ds`` has, to carry over to a dataset derived from it."""
+    return {k: ds[k] for k in CASE_COORDS if k in ds.coords}
 
 
 def _identity_coords(family: str) -> tuple[str, ...]:
@@ -174,7 +182,7 @@ def curve_of(fits: xr.Dataset, case: str) -> str:
              if np.isfinite(float(fits["phi_m"].sel(case=c).values))]
     if not group:
         return case
-    return max(group, key=lambda c: (_coord(fits, c, "n_particles"), -group.index(c)))
+    return max(group, key=lambda c: _coord(fits, c, "n_particles"))  # the first on a tie
 
 
 def fitted_curves(fits: xr.Dataset, family: str, **coords) -> list[str]:

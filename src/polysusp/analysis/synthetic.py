@@ -35,6 +35,7 @@ from scipy.signal import lfilter
 from ..case import Case
 from ..psd.moments import solid_volume
 from ..sim.params import ModelParams
+from . import select
 from .aggregate import LAYERED, LAYERED_ATTR, case_coords, run_parameters
 
 #: model parameters a synthetic run file records, as ``polysusp simulate`` writes them
@@ -329,7 +330,7 @@ def rheology(cases=None, phis=(0.5, 0.55, 0.58, 0.6), n_seeds=3, seed=0, tier="s
                                 {"units": "1", "long_name": "maximum overlap / mean pair radius"})
     data_vars["mask"] = (("case", "phi"), mask, {"units": "1", "long_name": "simulated"})
     coords = {"case": cases, "phi": phis, "seed": np.arange(n_seeds)}
-    for name in ("family", "delta", "zeta", "alpha", "skewness", "n_particles"):
+    for name in select.CASE_COORDS:
         vals = np.array([c[name] for c in cc], dtype=object if name == "family" else float)
         if name == "family":
             vals = vals.astype(str)
@@ -355,9 +356,7 @@ def maron_pierce(rheo: xr.Dataset) -> xr.Dataset:
             "chi2_red": ("case", np.ones(len(cases)), {"units": "1", "long_name": "reduced chi2"}),
             "n_points": ("case", n, {"units": "1", "long_name": "number of phi fitted"}),
         },
-        coords={"case": cases, **{k: rheo[k] for k in ("family", "delta", "zeta", "alpha",
-                                                         "skewness", "n_particles")
-                                  if k in rheo.coords}},
+        coords={"case": cases, **select.case_coordinates(rheo)},
     )
     ds.attrs = {"provenance": "synthetic"}
     return ds
