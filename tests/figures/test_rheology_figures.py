@@ -114,8 +114,11 @@ def test_bidisperse_rheology_falls_back_to_available_delta(rheology):
 
 
 def test_collapse_poly_notes_unfitted_cases(rheology, fits):
-    p = collapse_poly.prepare(rheology, fits.drop_sel(case=["normal_a0.05", "normal_a0.10"]))
-    assert "no Maron-Pierce fit (not shown): normal_a0.05, normal_a0.10" in p["notes"]
+    p = collapse_poly.prepare(rheology, fits.drop_sel(case=["normal_a0.05", "normal_a0.10",
+                                                             "lognormal_a0.05"]))
+    unfitted = [n for n in p["notes"] if n.startswith("no Maron-Pierce fit")]
+    assert unfitted == ["no Maron-Pierce fit (not shown): normal_a0.05, normal_a0.10, "
+                        "lognormal_a0.05"]
     assert "normal_a0.15" in [s["case"] for s in p["series"]]
 
 

@@ -27,11 +27,11 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
     notes = list(base["notes"])
     t = select.case_table(rheology)
     out = list(base["series"])
+    unfitted = []
     for fam in families:
         idx = [i for i in range(t["case"].size)
                if t["family"][i] == fam and not t["repeat"][i]]
         idx.sort(key=lambda i: t["alpha"][i])
-        unfitted = []
         for i in idx:
             s = collapse.series(rheology, fits, select.curve_of(fits, str(t["case"][i])))
             if s["phi"].size == 0:
@@ -43,10 +43,10 @@ def prepare(rheology: xr.Dataset, fits: xr.Dataset, deltas=(2, 3, 4), zeta: floa
             s.update(group=fam, alpha=float(t["alpha"][i]),
                      label=rf"{name} $\alpha = {t['alpha'][i]:.2f}$")
             out.append(s)
-        if unfitted:
-            notes.append("no Maron-Pierce fit (not shown): " + ", ".join(unfitted))
-        elif not idx:
+        if not idx:
             notes.append(f"no {fam} suspensions in this tier")
+    if unfitted:
+        notes.append("no Maron-Pierce fit (not shown): " + ", ".join(unfitted))
     prepared = {"zeta": float(zeta), "series": out, "notes": notes}
     collapse.add_layered_note(rheology, prepared)
     return prepared
