@@ -111,13 +111,15 @@ campaign:
       seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # half layer here: 5-9 disordered
       claims: &small_alpha_claims [equal_mono_normal_a0.05, equal_mono_normal_a0.10,
                                    equal_mono_lognormal_a0.05, equal_mono_lognormal_a0.10]
-    - name: small_alpha_mono   # their reference: two thirds of mono runs layer here
-      mono: true
+    - name: small_alpha_mono   # their reference: two thirds of mono runs layer here; a
+      mono: true               # point of the monodisperse curve too
       phi: [0.55]
       n_particles: 1000
       seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
               23, 24, 25, 26, 27, 28, 29, 30]
-      claims: *small_alpha_claims
+      claims: [equal_mono_normal_a0.05, equal_mono_normal_a0.10, equal_mono_lognormal_a0.05,
+               equal_mono_lognormal_a0.10, phi_m_mono, phi_m_rises,
+               predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
     - name: equivalents        # polydisperse equal to its equivalent bidisperse system, at
       normal: {alpha: [0.20]}  # N = 400: at N = 200 the log-normal 0.3 sample ran 10 % above
       lognormal: {alpha: [0.30]}  # N = 400, its equivalent 2 % (docs/measurements.md)

@@ -190,6 +190,12 @@ def test_claim_runs_are_the_runs_of_the_groups_naming_the_claim():
     assert [(j.case, j.phi_str, j.seed) for j in runs] == [
         ("mono", "0.50", 1), ("mono", "0.60", 1), ("mono", "0.60", 2), ("mono", "0.60", 3)]
     assert {j.case for j in cp.claim_runs(cfg, "reduction_normal_a0.20")} == {"mono"}
+    # a point's seeds from a group that names another claim are in the point's mean too
+    cfg["campaign"]["groups"][2]["claims"] = ["reduction_normal_a0.20"]
+    cfg["campaign"]["groups"].append({"name": "d", "normal": {"alpha": [0.2]}, "phi": [0.6],
+                                      "seeds": [4, 5]})
+    assert [(j.case, j.seed) for j in cp.claim_runs(cfg, "reduction_normal_a0.20")
+            if j.case != "mono"] == [("normal_a0.20", 1), ("normal_a0.20", 4), ("normal_a0.20", 5)]
     with pytest.raises(UserError, match="no campaign group names the claim 'collapse'"):
         cp.claim_runs(cfg, "collapse")
 
@@ -223,8 +229,12 @@ def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
     named = cp.claim_keys(cfg)
     assert len(named) >= 20
     assert set(named) <= keys, sorted(set(named) - keys)
-    # and each is a row of the claims table of the runs its own target runs (claim_<key>)
+    # and each is a row of the claims table of the runs its own target runs (claim_<key>),
+    # the very row of the whole tier's table: a target leaves out no run the row reads
+    full = {r["key"]: r for r in claims_table(rheo, fit_rheology(rheo, min_points=3),
+                                              deltas=tuple(cfg["campaign"]["claims"]["deltas"]))}
     index = cp.job_index(cp.expand_campaign(cfg))
+    differ = []
     for key in named:
         if key.startswith("predicted_phi_m_"):
             continue
@@ -234,3 +244,8 @@ def test_every_claim_the_decide_tier_names_is_one_its_runs_form(tmp_path):
                             deltas=tuple(cfg["campaign"]["claims"]["deltas"]))
         row = {r["key"]: r for r in rows}.get(key)
         assert row is not None and row["verdict"] != "not run", key
+        if not (row["our_value"] == pytest.approx(full[key]["our_value"], rel=1e-9)
+                and row["error"] == pytest.approx(full[key]["error"], rel=1e-9)):
+            differ.append(f"{key}: {row['our_value']} +- {row['error']} against "
+                          f"{full[key]['our_value']} +- {full[key]['error']}")
+    assert not differ, "\n".join(differ)

@@ -268,16 +268,17 @@ def claim_keys(config: dict) -> list[str]:
 
 
 def claim_runs(config: dict, key: str, index: dict | None = None) -> list[Job]:
-    """The jobs of the groups that name claim ``key`` (as in the whole campaign, whose
-    :func:`job_index` may be given); UserError if no group names it."""
+    """The jobs at the points (case, phi) of the groups that name claim ``key``: every seed
+    the whole campaign runs at such a point, since a point's mean is over all of them (the
+    campaign's :func:`job_index` may be given); UserError if no group names it."""
     groups = [g for g in _groups(config) if key in (g.get("claims") or [])]
     if not groups:
         raise UserError(f"no campaign group names the claim {key!r} (group key claims); "
                         f"claims named: {', '.join(claim_keys(config)) or 'none'}")
     index = job_index(expand_campaign(config)) if index is None else index
-    keys = {(j.case, j.phi_str, j.seed) for g in groups for j in
-            expand_campaign({**config, "campaign": {**config["campaign"], "groups": [g]}})}
-    return [index[k] for k in sorted(keys)]
+    points = {(j.case, j.phi_str) for g in groups for j in
+              expand_campaign({**config, "campaign": {**config["campaign"], "groups": [g]}})}
+    return [index[k] for k in sorted(index) if k[:2] in points]
 
 
 def _run_settings(job: Job) -> tuple:
