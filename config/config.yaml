@@ -63,7 +63,7 @@ paper:
   check_captions: true       # the PDF's text (pypdf) must contain every caption
 
 # Simulations (polysusp simulate) and the campaign grid (polysusp.analysis.campaign).
-# Default tier: what an hour and a half on 2 cores can decide, and every figure drawn from it
+# Default tier: what at most an hour and a half on 2 cores can decide, and every figure drawn from it
 # (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
 # rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi 0.58-0.6 where a verdict
 # rests on the point (polysusp.stats: one run there can sit in one long-lived state). The
