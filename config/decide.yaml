@@ -30,7 +30,7 @@ campaign:
       phi: [0.60]
       seeds: [1, 2, 3, 4, 5, 6, 7]   # half layer here: seven for three disordered
       strain: 2.0              # the scatter of the seeds is the error, 1 strain a seed
-      claims: &mono_claims [reduction_min_d4, phi_m_mono,
+      claims: &mono_claims [reduction_min_d4, minimum_deepens, phi_m_mono,
                             phi_m_rises, reduction_normal_a0.20,
                             reduction_lognormal_a0.30, lognormal_below_normal,
                             predicted_phi_m_normal_a0.20, predicted_phi_m_lognormal_a0.30]
@@ -51,22 +51,22 @@ campaign:
       bidisperse: {delta: [2], zeta: [0.35, 0.85]}
       phi: [0.60]              # seeds, as with three the Student tails of their redrawn
       seeds: [1, 2, 3, 4, 5, 6]  # values reach below the bottom in 2 % of the draws
-      claims: [zeta_min_d2]
+      claims: [zeta_min_d2, minimum_deepens]
     - name: zeta_ends_d4
       bidisperse: {delta: [4], zeta: [0.35, 0.85]}
       phi: [0.60]
       seeds: [1, 2, 3, 4, 5, 6]
-      claims: [zeta_min_d4, reduction_min_d4]
+      claims: [zeta_min_d4, reduction_min_d4, minimum_deepens]
     - name: zeta_minimum_d2    # position of the minimum to the paper's 0.05: eta_r is flat
       bidisperse: {delta: [2], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
       phi: [0.60]              # within 3 % from 0.45 to 0.70, so the vertex needs about 3 %
       seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]  # per point: 12 runs of 10 % scatter
-      claims: [zeta_min_d2]
+      claims: [zeta_min_d2, minimum_deepens]
     - name: zeta_minimum_d4    # and its depth; a run of delta 4 scatters 2-3x more than one of
       bidisperse: {delta: [4], zeta: [0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]}
       phi: [0.60]              # delta 2 (its box holds 6-15 large spheres at zeta >= 0.6)
       seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-      claims: [zeta_min_d4, reduction_min_d4, finite_size_bi_d4_z0.65_N1000]
+      claims: [zeta_min_d4, reduction_min_d4, minimum_deepens, finite_size_bi_d4_z0.65_N1000]
     - name: phi_m              # Maron-Pierce phi_m of delta = 2, 3 at zeta = 0.65
       bidisperse: {delta: [2, 3], zeta: [0.65]}
       phi: [0.58, 0.60]
@@ -129,7 +129,9 @@ campaign:
       seeds: [1, 2, 3, 4, 5, 6, 7, 8]
       target_error: 0.04
       max_strain: 12.0
-      claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r]
+      claims: [equivalent_normal_a0.20_N400_eta_r, equivalent_lognormal_a0.30_N400_eta_r,
+               equivalent_normal_a0.20_N400_N2, equivalent_lognormal_a0.30_N400_N2,
+               equivalent_normal_a0.20_N400_Pi, equivalent_lognormal_a0.30_N400_Pi]
     - name: predicted          # the polydisperse phi_m curves the predictions are tested on
       normal: {alpha: [0.20]}  # (and figure 7's collapse)
       lognormal: {alpha: [0.30]}

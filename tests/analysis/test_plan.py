@@ -101,9 +101,10 @@ def test_claims_plan_cpu_from_the_runs_behind_each_claim(tmp_path, capsys):
                  "--runs", str(tmp_path / "results")]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert "core-h" in lines[1]
-    got = {ln.split()[-1]: ln for ln in lines[2:]}
+    got = {ln.split()[-1]: ln for ln in lines[2:-1]}
     assert " 2 " in got["phi_m"] + " "      # 4 x 1800 s = 2.0 core-hours
     assert "0.75" in got["other"]          # max(0.25, 1) x 2700 s
+    assert lines[-1] == "CPU measured on: not recorded: 3 runs"
     assert main(["claims-plan", str(tmp_path / "t.csv"), "--measured", str(tmp_path / "c.yaml"),
                  "--runs", str(tmp_path / "nowhere")]) == 2
     assert "does not exist" in capsys.readouterr().err

@@ -557,10 +557,30 @@ def test_checkpoint_without_timing_gives_unknown_seconds(tmp_path):
 
 def test_without_timing_drops_the_timing_attributes_and_variables():
     ds = xr.Dataset({"eta_r": ("t", [1.0]), "cpu_seconds": ("seed", [2.0])},
-                    attrs={"seed": 1, "cpu_seconds": 3.0, "wall_seconds": 4.0, "n_attempts": 1})
+                    attrs={"seed": 1, "cpu_seconds": 3.0, "wall_seconds": 4.0, "n_attempts": 1,
+                           "cpu_model": "x", "numba_version": "1", "numpy_version": "2"})
     out = without_timing(ds)
     assert list(out.data_vars) == ["eta_r"] and out.attrs == {"seed": 1}
     assert "cpu_seconds" in ds and ds.attrs["n_attempts"] == 1  # the input is unchanged
+
+
+def test_run_file_names_the_machine_its_cost_was_measured_on(tmp_path):
+    """cpu_model and the numba and numpy versions of the process that ran it."""
+    import platform
+
+    import numba
+
+    from polysusp.sim.output import MACHINE_ATTRS, machine_attrs
+
+    with xr.open_dataset(run(fake_spec(), tmp_path / "r.nc")) as ds:
+        got = {k: ds.attrs[k] for k in MACHINE_ATTRS}
+    assert got == machine_attrs()
+    assert got["numba_version"] == numba.__version__ and got["numpy_version"] == np.__version__
+    cpuinfo = Path("/proc/cpuinfo")
+    if cpuinfo.is_file() and "model name" in cpuinfo.read_text():
+        assert got["cpu_model"] in cpuinfo.read_text()
+    else:
+        assert got["cpu_model"] in (platform.processor(), "unknown")
 
 
 def real_spec(**kw):

@@ -23,7 +23,9 @@ CPU (``cpu_h``, core-hours): with the measured runs' own CPU seconds (run-file a
 ``cpu_seconds``), a claim needs ``factor x`` the CPU of the runs behind it: those of the
 campaign groups that name it (group key ``claims``), else every run of the measured tier
 (an upper bound: a claim uses only some of them). Same assumption as above: more strain or
-seeds at the same N, errors ~ budget^-1/2.
+seeds at the same N, errors ~ budget^-1/2. The same run costs different CPU on different
+processors and numba versions, so the command also says where the runs' CPU was measured
+(:func:`cost_machines`, from the run-file attributes of ``polysusp.sim.output.MACHINE_ATTRS``).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..errors import UserError
+from ..sim.output import MACHINE_ATTRS
 from ..stats import MIN_SEEDS
 from .campaign import claim_keys, claim_runs, expand_campaign, job_index, simulation_settings
 
@@ -175,4 +178,26 @@ def claims_cpu(config: dict, root: Path, table: pd.DataFrame) -> dict[str, float
     out = {k: seconds(claim_runs(config, k, index)) for k in dict.fromkeys(keys) if k in named}
     if len(out) < len(keys) or not keys:
         out[""] = seconds(jobs)
+    return out
+
+
+def cost_machines(config: dict, root: Path) -> dict[str, int]:
+    """{where the CPU was measured: number of run files} over the existing run files of the
+    tier ``config`` under ``root``: processor, numba and numpy versions
+    (:data:`~polysusp.sim.output.MACHINE_ATTRS`), or "not recorded" for run files written
+    before these were."""
+    import xarray as xr
+
+    out: dict[str, int] = {}
+    for j in expand_campaign(config):
+        path = root / Path(j.path).relative_to("results")
+        if not path.is_file():
+            continue
+        with xr.open_dataset(path) as ds:
+            if all(k in ds.attrs for k in MACHINE_ATTRS):
+                cpu, numba, numpy = (str(ds.attrs[k]) for k in MACHINE_ATTRS)
+                where = f"{cpu} (numba {numba}, numpy {numpy})"
+            else:
+                where = "not recorded"
+        out[where] = out.get(where, 0) + 1
     return out

@@ -9,7 +9,9 @@ given in an initial-configuration file). Every variable has CF-style ``units`` a
 
 What is reproducible: no dates or host names are stored, and everything except the attributes
 of :data:`TIMING_ATTRS` (what the run cost: ``cpu_seconds``, ``wall_seconds``, ``n_attempts``,
-set by :func:`polysusp.sim.run.run_simulation`) is a function of the inputs and the code
+set by :func:`polysusp.sim.run.run_simulation`) and of :data:`MACHINE_ATTRS` (where that cost
+was measured: the processor and the versions of numba and numpy) is a function of the inputs
+and the code
 (``polysusp_version``, ``git_commit``), so two runs of the same inputs, and a resumed run and
 an uninterrupted one, give the same file once those attributes are removed
 (:func:`without_timing`, what tests and any code comparing run files use); with them the bytes
@@ -18,8 +20,10 @@ differ from run to run.
 
 from __future__ import annotations
 
+import platform
 import subprocess
 from functools import lru_cache
+from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
@@ -56,6 +60,11 @@ SERIES = {
 #: run cost rather than what it computed; they differ between two runs of the same inputs
 TIMING_ATTRS = ("cpu_seconds", "wall_seconds", "n_attempts")
 
+#: run-file attributes naming where a run's cost was measured (:func:`machine_attrs`): the
+#: same run costs different CPU on different processors and compilers, so a cost compared
+#: across run files is compared only where these agree
+MACHINE_ATTRS = ("cpu_model", "numba_version", "numpy_version")
+
 #: stresslet components stored per particle (symmetric tensor)
 COMPONENTS = ("xx", "xy", "xz", "yy", "yz", "zz")
 _IDX = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
@@ -81,6 +90,23 @@ def git_commit() -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return rev + ("-dirty" if dirty else "")
+
+
+@lru_cache(maxsize=1)
+def machine_attrs() -> dict[str, str]:
+    """:data:`MACHINE_ATTRS` of this process: the processor's model name (Linux
+    ``/proc/cpuinfo``, else :func:`platform.processor`; ``unknown`` if neither names one) and
+    the installed versions of numba and numpy."""
+    model = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.lower().startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    model = model or platform.processor() or "unknown"
+    return {"cpu_model": model, "numba_version": version("numba"), "numpy_version": version("numpy")}
 
 
 def attr_value(v):
@@ -140,17 +166,19 @@ def build_run_dataset(*, strain, series: dict, radius, stress_hyd, stress_con, n
     if pair is not None:
         ds = xr.merge([ds, pair], combine_attrs="drop_conflicts")
     base = {"title": "polysusp LF-DEM run", "Conventions": "CF-1.8",
-            "polysusp_version": __version__, "git_commit": git_commit()}
+            "polysusp_version": __version__, "git_commit": git_commit(), **machine_attrs()}
     ds.attrs = {k: attr_value(v) for k, v in {**base, **attrs}.items()}
     return ds
 
 
 def without_timing(ds: xr.Dataset) -> xr.Dataset:
-    """``ds`` without the attributes and variables named in :data:`TIMING_ATTRS` (a new
-    Dataset; ``ds`` is unchanged): what must be identical between two runs of the same inputs,
-    resumed or not, and between datasets aggregated from them."""
-    out = ds.drop_vars([name for name in TIMING_ATTRS if name in ds.variables])
-    out.attrs = {k: v for k, v in ds.attrs.items() if k not in TIMING_ATTRS}
+    """``ds`` without the attributes and variables named in :data:`TIMING_ATTRS` and
+    :data:`MACHINE_ATTRS` (a new Dataset; ``ds`` is unchanged): what must be identical between
+    two runs of the same inputs, resumed or not, on any machine, and between datasets
+    aggregated from them."""
+    drop = TIMING_ATTRS + MACHINE_ATTRS
+    out = ds.drop_vars([name for name in drop if name in ds.variables])
+    out.attrs = {k: v for k, v in ds.attrs.items() if k not in drop}
     return out
 
 
