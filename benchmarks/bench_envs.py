@@ -24,20 +24,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+from polysusp.sim.output import machine_attrs
+
 HERE = Path(__file__).resolve().parent
 VERSIONS = ("import numba, llvmlite, numpy; "
             "print(numba.__version__, llvmlite.__version__, numpy.__version__)")
-
-
-def cpu_model() -> str:
-    """The processor's model name (/proc/cpuinfo), or 'unknown'."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.lower().startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown"
 
 
 def one_round(python: str, args) -> dict:
@@ -63,7 +54,8 @@ def main() -> int:
             sys.exit(f"error: {py} is not an executable interpreter")
     versions = {py: subprocess.run([py, "-c", VERSIONS], capture_output=True, text=True,
                                    check=True).stdout.split() for py in args.pythons}
-    print(f"processor {cpu_model()}; load before {os.getloadavg()[0]:.2f}; case {args.case}, "
+    print(f"processor {machine_attrs()['cpu_model']}; load before {os.getloadavg()[0]:.2f}; "
+          f"case {args.case}, "
           f"transient {args.transient}, measured {args.measure} strain, {args.rounds} rounds")
     cpu: dict[str, list[float]] = {py: [] for py in args.pythons}
     eta: dict[str, str] = {}

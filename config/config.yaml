@@ -128,8 +128,9 @@ campaign:
     - name: collapse_dilute
       bidisperse: {delta: [2, 3, 4], zeta: [0.65]}
       phi: [0.45, 0.50, 0.54]
-      target_error: 0.05
-      max_strain: 8.0
+      seeds: [1, 2, 3]       # one wide-mixture run's own error is 1.2-3x below the scatter of
+      target_error: 0.05     # seeds at N = 200-230 (docs/simulator.md, "Error bars"): the
+      max_strain: 8.0        # seeds' scatter is the error of the phi_m fits
     - name: eta_vs_zeta      # the rest of eta_r vs zeta at phi = 0.6 (figure 2)
       bidisperse: {delta: [2, 3], zeta: [0.15, 0.35, 0.50, 0.85]}
       phi: [0.60]
@@ -159,6 +160,7 @@ campaign:
       normal: {alpha: [0.20]}
       lognormal: {alpha: [0.20, 0.30]}
       phi: [0.50]
+      seeds: [1, 2, 3]       # as collapse_dilute (normal 0.2: 1.7x)
       target_error: 0.05
       max_strain: 8.0
   particle_stress: {phi: 0.60}          # per-particle stress figure
