@@ -5,14 +5,16 @@ Usage: python benchmarks/bench_envs.py PYTHON_A PYTHON_B [...] [--rounds 3] [--c
 
 Each PYTHON is an interpreter with polysusp installed, for example this venv's and a second
 venv with another numba (`python -m venv /tmp/old && /tmp/old/bin/pip install -e .
-"numba==0.61.2"`). The rounds alternate the environments (A, B, A, B, ...), so that a change in
-the machine's speed during the benchmark falls on both. Each round is one process of
+"numba==0.61.2" "numpy<2.3"`). The rounds alternate the environments, each round in a rotated
+order (A, B; B, A; ...), so that a change in the machine's speed during the benchmark falls on
+all of them; each environment has its own numba cache. Each round is one process of
 benchmarks/bench_engine.py on ``--case`` with the engine's defaults (implicit springs,
 disp_max 2e-3, solver tolerance 1e-3): CPU s per strain of the steps after ``--transient``,
 numba's compilation excluded. Printed per environment: numba, llvmlite and numpy versions, the
-median CPU s per strain, its ratio to the first environment, and eta_r at the end (the same
-work: its digits agree if the environments compute the same trajectory). The processor and the
-load average are printed before and after.
+median and the least CPU s per strain (noise on a shared machine only adds time) with their
+ratios to the first environment, and eta_r at the end (the same work: its digits agree if the
+environments compute the same trajectory). The processor and the load average are printed
+before and after.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 from polysusp.sim.output import machine_attrs
@@ -31,12 +34,15 @@ VERSIONS = ("import numba, llvmlite, numpy; "
             "print(numba.__version__, llvmlite.__version__, numpy.__version__)")
 
 
-def one_round(python: str, args) -> dict:
-    """One bench_engine.py process: its result row as a dict of strings."""
+def one_round(python: str, args, cache_dir: str) -> dict:
+    """One bench_engine.py process: its result row as a dict of strings. ``cache_dir``: this
+    environment's own numba cache (NUMBA_CACHE_DIR), as two numba versions must not share one."""
     cmd = [python, str(HERE / "bench_engine.py"), "--cases", args.case,
            "--transient", str(args.transient), "--measure", str(args.measure),
            "--springs", "implicit", "--disp-max", "2e-3", "--tol", "1e-3"]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.splitlines()
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True,
+                         env=env).stdout.splitlines()
     head, row = ([c.strip() for c in line.split("|")] for line in out[:2])
     return dict(zip(head, row))
 
@@ -58,19 +64,25 @@ def main() -> int:
           f"case {args.case}, "
           f"transient {args.transient}, measured {args.measure} strain, {args.rounds} rounds")
     cpu: dict[str, list[float]] = {py: [] for py in args.pythons}
+    cache_root = tempfile.mkdtemp(prefix="bench_envs_numba_")
     eta: dict[str, str] = {}
     for k in range(args.rounds):
-        for py in args.pythons:
-            r = one_round(py, args)
+        n = len(args.pythons)
+        for i in [(k + j) % n for j in range(n)]:   # rotated: no environment always goes first
+            py = args.pythons[i]
+            r = one_round(py, args, os.path.join(cache_root, str(i)))
             cpu[py].append(float(r["cpu_s_per_strain"]))
             eta[py] = r["eta_r"]
             print(f"round {k + 1}: {py}: {float(r['cpu_s_per_strain']):.2f} CPU s/strain, "
                   f"eta_r {r['eta_r']}", flush=True)
     base = statistics.median(cpu[args.pythons[0]])
-    print("python | numba | llvmlite | numpy | median CPU s/strain | ratio to first | eta_r")
+    least = min(cpu[args.pythons[0]])
+    print("python | numba | llvmlite | numpy | median CPU s/strain | ratio to first | "
+          "least CPU s/strain | ratio to first | eta_r")
     for py in args.pythons:
-        med = statistics.median(cpu[py])
-        print(f"{py} | {' | '.join(versions[py])} | {med:.2f} | {med / base:.3f} | {eta[py]}")
+        med, low = statistics.median(cpu[py]), min(cpu[py])
+        print(f"{py} | {' | '.join(versions[py])} | {med:.2f} | {med / base:.3f} | {low:.2f} | "
+              f"{low / least:.3f} | {eta[py]}")
     print(f"load after {os.getloadavg()[0]:.2f}")
     return 0
 

@@ -66,7 +66,8 @@ paper:
 # Default tier: what at most an hour and a half on 2 cores can decide, and every figure drawn from it
 # (fewer zeta and alpha values than the paper; the decide tier, config/decide.yaml, has the
 # rest). N = 200 and 4 strain (1 discarded), 1 seed; 3 seeds at phi 0.58-0.6 where a verdict
-# rests on the point (polysusp.stats: one run there can sit in one long-lived state). The
+# rests on the point (polysusp.stats: one run there can sit in one long-lived state) and at
+# the dilute points of the phi_m fits (a wide mixture's one run underestimates its error). The
 # monodisperse runs at N = 400 with 3 seeds or more: at N = 400 about a third of them order
 # into layers, and a layered run leaves its point's mean (README, "Layering"); N = 1000 costs
 # 3-9x more and still layers at phi >= 0.58 (docs/measurements.md). The phi_m map of
