@@ -46,7 +46,6 @@ import argparse
 import json
 import math
 import os
-import platform
 import shlex
 import shutil
 import subprocess
@@ -55,6 +54,8 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+
+from polysusp.sim.output import machine_attrs
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
@@ -68,16 +69,6 @@ CASES = {  # name: (radius options for `polysusp simulate` or "psd", N, phi)
     "smoke": (["--mono"], 60, 0.45),  # seconds: to test the script itself
     "lfdem_start": (["--bidisperse", "2", "0.65"], 500, 0.58),  # bench_start.py's start
 }
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def baseline_tree(rev: str, dest: Path) -> Path:
@@ -261,7 +252,7 @@ def main():
                           capture_output=True, text=True).stdout.strip()
     dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "src"],
                            capture_output=True, text=True).stdout.strip()
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} logical cores; load {os.getloadavg()[0]:.1f}")
+    print(f"CPU: {machine_attrs()['cpu_model']}, {os.cpu_count()} logical cores; load {os.getloadavg()[0]:.1f}")
     print(f"baseline {args.baseline} vs working tree {head}{' (modified)' if dirty else ''}; "
           f"transient {args.transient}, measured {args.measure} strain, {args.rounds} round(s)"
           + (f"; working tree with {args.new_args}" if args.new_args else ""))

@@ -110,7 +110,7 @@ TIERS = {"default": ["config/config.yaml"],
 def _claims_plan(args) -> int:
     import pandas as pd
 
-    from .plan import budget, claim_budgets, claims_cpu, cost_machines, format_plan, plan
+    from .plan import budget, claim_budgets, claims_cpu, format_plan, plan
 
     if not Path(args.claims).is_file():
         raise UserError(f"claims table {args.claims} does not exist; build it with "
@@ -134,11 +134,11 @@ def _claims_plan(args) -> int:
     print(f"measured budget {measured:g} particle-strains per (case, phi); "
           + ", ".join(f"{n} {b:g} (x{b / measured:.3g})" for n, b in budgets.items()))
     own = {k: b for k, (b, _) in claim_budgets(config, keys).items()}
-    cpu = claims_cpu(config, Path(args.runs), table) if args.runs else None
+    cpu, machines = claims_cpu(config, Path(args.runs), table) if args.runs else (None, {})
     print(format_plan(plan(table, measured, budgets, cpu, per_claim, own)))
     if cpu is not None:
-        print("CPU measured on: " + "; ".join(
-            f"{where}: {n} runs" for where, n in cost_machines(config, Path(args.runs)).items()))
+        print("CPU measured on: " + "; ".join(f"{where}: {n} runs"
+                                              for where, n in machines.items()))
     return 0
 
 

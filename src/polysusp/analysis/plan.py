@@ -24,8 +24,8 @@ CPU (``cpu_h``, core-hours): with the measured runs' own CPU seconds (run-file a
 campaign groups that name it (group key ``claims``), else every run of the measured tier
 (an upper bound: a claim uses only some of them). Same assumption as above: more strain or
 seeds at the same N, errors ~ budget^-1/2. The same run costs different CPU on different
-processors and numba versions, so the command also says where the runs' CPU was measured
-(:func:`cost_machines`, from the run-file attributes of ``polysusp.sim.output.MACHINE_ATTRS``).
+processors and numba versions, so :func:`claims_cpu` also says where the runs' CPU was
+measured (the run-file attributes of ``polysusp.sim.output.MACHINE_ATTRS``).
 """
 
 from __future__ import annotations
@@ -150,25 +150,44 @@ def format_plan(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def claims_cpu(config: dict, root: Path, table: pd.DataFrame) -> dict[str, float]:
-    """{claim key: CPU seconds of its runs} from the run files under ``root`` (the
-    ``results`` folder of the measured tier) for the claims of ``table``: the runs of the
-    groups naming a claim, and under key "" (only if a claim has no groups of its own) every
-    run of the tier. UserError if a run file is missing or lacks ``cpu_seconds``."""
+def run_cost(path: Path) -> tuple[float, str]:
+    """(CPU seconds, where they were measured) of one run file: ``cpu_seconds`` and its
+    :data:`~polysusp.sim.output.MACHINE_ATTRS` as "processor (numba X, numpy Y)", or "not
+    recorded" for run files written before these were. UserError if the file is missing or
+    lacks ``cpu_seconds``."""
     import xarray as xr
+
+    if not path.is_file():
+        raise UserError(f"run file {path} does not exist; --runs is the results folder "
+                        "of the tier that wrote the claims table")
+    with xr.open_dataset(path) as ds:
+        if "cpu_seconds" not in ds.attrs:
+            raise UserError(f"{path} records no cpu_seconds (written by an older "
+                            "version); rerun it or plan without --runs")
+        if all(k in ds.attrs for k in MACHINE_ATTRS):
+            cpu, numba, numpy = (str(ds.attrs[k]) for k in MACHINE_ATTRS)
+            where = f"{cpu} (numba {numba}, numpy {numpy})"
+        else:
+            where = "not recorded"
+        return float(ds.attrs["cpu_seconds"]), where
+
+
+def claims_cpu(config: dict, root: Path,
+               table: pd.DataFrame) -> tuple[dict[str, float], dict[str, int]]:
+    """({claim key: CPU seconds of its runs}, {where that CPU was measured: number of runs})
+    from the run files under ``root`` (the ``results`` folder of the measured tier) for the
+    claims of ``table``: the runs of the groups naming a claim, and under key "" (only if a
+    claim has no groups of its own) every run of the tier. Each run file is read once
+    (:func:`run_cost`); the second dict counts the runs read."""
+    costs: dict[Path, tuple[float, str]] = {}
 
     def seconds(jobs) -> float:
         total = 0.0
         for j in jobs:
             path = root / Path(j.path).relative_to("results")
-            if not path.is_file():
-                raise UserError(f"run file {path} does not exist; --runs is the results folder "
-                                "of the tier that wrote the claims table")
-            with xr.open_dataset(path) as ds:
-                if "cpu_seconds" not in ds.attrs:
-                    raise UserError(f"{path} records no cpu_seconds (written by an older "
-                                    "version); rerun it or plan without --runs")
-                total += float(ds.attrs["cpu_seconds"])
+            if path not in costs:
+                costs[path] = run_cost(path)
+            total += costs[path][0]
         return total
 
     named = set(claim_keys(config))
@@ -178,26 +197,7 @@ def claims_cpu(config: dict, root: Path, table: pd.DataFrame) -> dict[str, float
     out = {k: seconds(claim_runs(config, k, index)) for k in dict.fromkeys(keys) if k in named}
     if len(out) < len(keys) or not keys:
         out[""] = seconds(jobs)
-    return out
-
-
-def cost_machines(config: dict, root: Path) -> dict[str, int]:
-    """{where the CPU was measured: number of run files} over the existing run files of the
-    tier ``config`` under ``root``: processor, numba and numpy versions
-    (:data:`~polysusp.sim.output.MACHINE_ATTRS`), or "not recorded" for run files written
-    before these were."""
-    import xarray as xr
-
-    out: dict[str, int] = {}
-    for j in expand_campaign(config):
-        path = root / Path(j.path).relative_to("results")
-        if not path.is_file():
-            continue
-        with xr.open_dataset(path) as ds:
-            if all(k in ds.attrs for k in MACHINE_ATTRS):
-                cpu, numba, numpy = (str(ds.attrs[k]) for k in MACHINE_ATTRS)
-                where = f"{cpu} (numba {numba}, numpy {numpy})"
-            else:
-                where = "not recorded"
-        out[where] = out.get(where, 0) + 1
-    return out
+    machines: dict[str, int] = {}
+    for _, where in costs.values():
+        machines[where] = machines.get(where, 0) + 1
+    return out, machines

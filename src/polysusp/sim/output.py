@@ -11,9 +11,8 @@ What is reproducible: no dates or host names are stored, and everything except t
 of :data:`TIMING_ATTRS` (what the run cost: ``cpu_seconds``, ``wall_seconds``, ``n_attempts``,
 set by :func:`polysusp.sim.run.run_simulation`) and of :data:`MACHINE_ATTRS` (where that cost
 was measured: the processor and the versions of numba and numpy) is a function of the inputs
-and the code
-(``polysusp_version``, ``git_commit``), so two runs of the same inputs, and a resumed run and
-an uninterrupted one, give the same file once those attributes are removed
+and the code (``polysusp_version``, ``git_commit``), so two runs of the same inputs, and a
+resumed run and an uninterrupted one, give the same file once those attributes are removed
 (:func:`without_timing`, what tests and any code comparing run files use); with them the bytes
 differ from run to run.
 """
@@ -106,7 +105,8 @@ def machine_attrs() -> dict[str, str]:
     except OSError:
         pass
     model = model or platform.processor() or "unknown"
-    return {"cpu_model": model, "numba_version": version("numba"), "numpy_version": version("numpy")}
+    return {"cpu_model": model, "numba_version": version("numba"),
+            "numpy_version": version("numpy")}
 
 
 def attr_value(v):
